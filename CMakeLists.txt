@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.25)
+project(clothsim VERSION 1.0.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CLOTHSIM_BUILD_VIEWER "Build the OpenGL viewer (needs GLFW, ImGui, libepoxy)" ON)
+option(CLOTHSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CLOTHSIM_BUILD_BENCH "Build the benchmarks" ON)
+option(CLOTHSIM_NATIVE "Compile for this machine's CPU (-march=native) when the compiler supports it" ON)
+option(CLOTHSIM_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+
+include(CheckCXXCompilerFlag)
+if(CLOTHSIM_NATIVE)
+  check_cxx_compiler_flag(-march=native CLOTHSIM_HAS_MARCH_NATIVE)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+# Warnings and optimisation shared by every target of the project.
+add_library(clothsim_options INTERFACE)
+target_compile_options(clothsim_options INTERFACE -Wall -Wextra -Wpedantic
+  $<$<CONFIG:Release>:-O3>)
+if(CLOTHSIM_HAS_MARCH_NATIVE)
+  target_compile_options(clothsim_options INTERFACE -march=native)
+endif()
+
+# Data (scenes, shaders) is copied next to the binary so it finds it from its own location.
+set(CLOTHSIM_DATA_STAMP ${CMAKE_BINARY_DIR}/data.stamp)
+file(GLOB CLOTHSIM_DATA_FILES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/scene/* ${CMAKE_SOURCE_DIR}/shaders/*)
+add_custom_command(OUTPUT ${CLOTHSIM_DATA_STAMP}
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/scene ${CMAKE_BINARY_DIR}/scene
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${CMAKE_SOURCE_DIR}/shaders ${CMAKE_BINARY_DIR}/shaders
+  COMMAND ${CMAKE_COMMAND} -E touch ${CLOTHSIM_DATA_STAMP}
+  DEPENDS ${CLOTHSIM_DATA_FILES}
+  COMMENT "Copying scene/ and shaders/ next to the binary")
+add_custom_target(clothsim_data ALL DEPENDS ${CLOTHSIM_DATA_STAMP})
+
+add_subdirectory(core)
+if(CLOTHSIM_BUILD_VIEWER)
+  add_subdirectory(viewer)
+endif()
+add_subdirectory(cli)
+
+if(CLOTHSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CLOTHSIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(CLOTHSIM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+include(GNUInstallDirs)
+install(TARGETS clothsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY scene shaders DESTINATION ${CMAKE_INSTALL_DATADIR}/clothsim)

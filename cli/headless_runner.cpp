@@ -1,0 +1,140 @@
+#include "headless_runner.h"
+
+#include <chrono>
+#include <cmath>
+#include <ostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "clothsim/atomic_file.h"
+#include "clothsim/cloth_metrics.h"
+#include "clothsim/errors.h"
+#include "clothsim/obj_export.h"
+#include "clothsim/scene.h"
+#include "clothsim/step.h"
+
+namespace clothsim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+long frames_to_run(const HeadlessOptions& o, const SimParams& params) {
+  if (o.frames && o.seconds) throw Error("give --frames or --seconds, not both");
+  if (o.frames) {
+    if (*o.frames < 0) throw Error("--frames must be >= 0");
+    return *o.frames;
+  }
+  const double seconds = o.seconds.value_or(5.0);
+  if (!(seconds >= 0) || !std::isfinite(seconds)) throw Error("--seconds must be a finite number >= 0");
+  return std::lround(std::ceil(seconds * params.frames_per_sec - 1e-9));
+}
+
+// A bar redrawn in place on a terminal; otherwise a plain line every few seconds.
+class Progress {
+ public:
+  Progress(std::ostream& out, bool bar, long total) : out_(out), bar_(bar), total_(total) {}
+  void update(long frame, double rtf) {
+    const auto now = Clock::now();
+    if (now - last_ < (bar_ ? std::chrono::milliseconds(100) : std::chrono::seconds(3)) && frame < total_) return;
+    last_ = now;
+    const int percent = total_ ? static_cast<int>(100 * frame / total_) : 100;
+    char rtf_text[32];
+    std::snprintf(rtf_text, sizeof rtf_text, "%.2f", rtf);
+    if (bar_) {
+      const int width = 30, filled = percent * width / 100;
+      out_ << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << percent
+           << "% frame " << frame << "/" << total_ << "  realtime x" << rtf_text << std::flush;
+      if (frame >= total_) out_ << "\n";
+    } else {
+      out_ << "progress: frame " << frame << "/" << total_ << " (" << percent << "%), realtime x" << rtf_text
+           << std::endl;
+    }
+  }
+
+ private:
+  std::ostream& out_;
+  bool bar_;
+  long total_;
+  Clock::time_point last_{};
+};
+
+nlohmann::json vec_json(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+
+}  // namespace
+
+int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& progress_out) {
+  Scene scene = load_scene(o.scene_path);
+  if (o.seed) scene.cloth.seed = *o.seed;
+  if (o.export_every < 1) throw Error("--every must be >= 1");
+  const long total_frames = frames_to_run(o, scene.params);
+  const ClothModel model = build_cloth_model(scene.cloth);
+  ClothState state = model.initial_state();
+  StepWorkspace ws(model);
+  ws.threads = o.threads;
+  const bool exporting = !o.export_dir.empty();
+  if (exporting) {
+    prepare_output_directory(o.export_dir, o.force);
+    write_obj(obj_frame_path(o.export_dir, 0), model, state);
+  }
+
+  Progress progress(progress_out, o.progress_bar, total_frames);
+  Instability instability;
+  long frame = 0;
+  const auto start = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  while (frame < total_frames) {
+    for (int s = 0; s < scene.params.simulation_steps; ++s) step(model, scene.colliders, scene.params, state, ws);
+    ++frame;
+    instability = check_stability(model, state);
+    if (instability.unstable) break;  // nothing non-finite reaches an export
+    if (exporting && frame % o.export_every == 0) write_obj(obj_frame_path(o.export_dir, frame), model, state);
+    progress.update(frame, state.time / std::max(elapsed(), 1e-9));
+  }
+  const double wall = elapsed();
+  if (total_frames == 0) progress.update(0, 0.0);
+
+  const bool finite = all_finite(state) && !instability.unstable;
+  nlohmann::json summary = {
+      {"scene", o.scene_path.string()},
+      {"frames", frame},
+      {"steps", state.step_count},
+      {"simulated_seconds", state.time},
+      {"wall_seconds", wall},
+      {"realtime_factor", wall > 0 ? state.time / wall : 0.0},
+      {"particles", model.particle_count},
+      {"springs", model.spring_count()},
+      {"finite", finite},
+  };
+  // Non-finite numbers have no JSON form; an unstable run reports null there.
+  if (finite) {
+    summary["centroid"] = vec_json(centroid(state));
+    summary["lowest_point"] = vec_json(lowest_point(state));
+    summary["max_stretch"] = max_stretch(model, state);
+  } else {
+    summary["centroid"] = summary["lowest_point"] = summary["max_stretch"] = nullptr;
+  }
+  if (instability.unstable) {
+    summary["unstable"] = {{"step", instability.step}, {"particle", instability.particle},
+                           {"reason", instability.reason}};
+  }
+  const StepProfile& prof = ws.profile;
+  summary["stage_ms_per_step"] = {
+      {"forces", 1e3 * prof.forces / std::max<double>(1, prof.steps)},
+      {"integrate", 1e3 * prof.integrate / std::max<double>(1, prof.steps)},
+      {"self_collision", 1e3 * prof.self_collision / std::max<double>(1, prof.steps)},
+      {"colliders", 1e3 * prof.colliders / std::max<double>(1, prof.steps)},
+      {"provot", 1e3 * prof.provot / std::max<double>(1, prof.steps)},
+  };
+  const std::string text = summary.dump(2);
+  out << text << "\n";
+  if (!o.summary_path.empty()) write_file_atomically(o.summary_path, text + "\n");
+  if (instability.unstable) {
+    progress_out << "error: the simulation became unstable at step " << instability.step << ": " << instability.reason
+        << " (try a smaller ks or more simulation_steps)\n";
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace clothsim

@@ -1,0 +1,82 @@
+// clothsim: the viewer by default, or the headless runner with --headless.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include "clothsim/errors.h"
+#include "data_paths.h"
+#include "headless_runner.h"
+#ifdef CLOTHSIM_HAS_VIEWER
+#include "clothsim_viewer/viewer.h"
+#endif
+
+int main(int argc, char** argv) {
+  CLI::App app{"clothsim: a real-time mass-spring cloth simulator.\n"
+               "With no arguments it opens scene/pinned2.json in the viewer."};
+  std::string scene_file;
+  bool headless = false;
+  clothsim::HeadlessOptions run;
+  std::optional<long> frames;
+  std::optional<double> seconds;
+  std::optional<std::uint64_t> seed;
+  std::string export_dir, summary_file, screenshot, keys, record_dir;
+
+  app.add_option("-f,--file", scene_file, "Scene JSON file to open (default: scene/pinned2.json)");
+  app.add_flag("--headless", headless, "Simulate without a window and print a summary");
+  app.add_option("--frames", frames, "Frames to simulate (headless), or to run before exiting (viewer)");
+  app.add_option("--seconds", seconds, "Simulated seconds to run (headless; default 5)");
+  app.add_option("--seed", seed, "Seed of the vertical cloth's random z offsets (overrides the scene)");
+  app.add_option("--export-obj", export_dir, "Directory for OBJ frames: frame_000000.obj, ...");
+  app.add_option("--every", run.export_every, "Export every K-th frame (default 1)");
+  app.add_option("--summary", summary_file, "Also write the summary as JSON to this file");
+  app.add_flag("--force", run.force, "Allow writing into an existing, non-empty export directory");
+  app.add_option("--threads", run.threads, "Threads for the stepper (default: all cores)");
+  app.add_option("--screenshot", screenshot, "Viewer: save a PNG after --frames frames, then exit");
+  app.add_option("--keys", keys,
+                 "Viewer: scripted key presses 'FRAME:KEY,...', e.g. '5:P,6:N,9:R' (keys P N R S 1 2 3 ESC)");
+  app.add_option("--record", record_dir, "Viewer: save every frame as PNG into this directory");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  try {
+    const std::filesystem::path scene =
+        scene_file.empty() ? clothsim::default_scene_path() : std::filesystem::path(scene_file);
+    if (headless) {
+      run.scene_path = scene;
+      run.frames = frames;
+      run.seconds = seconds;
+      run.seed = seed;
+      run.export_dir = export_dir;
+      run.summary_path = summary_file;
+      run.progress_bar = isatty(STDERR_FILENO);
+      return clothsim::run_headless(run, std::cout, std::cerr);
+    }
+#ifdef CLOTHSIM_HAS_VIEWER
+    clothsim::ViewerOptions view;
+    view.scene_path = scene;
+    view.data_dir = clothsim::data_directory();
+    view.frames = frames;
+    view.seed = seed;
+    view.screenshot_path = screenshot;
+    view.keys = keys;
+    view.record_dir = record_dir;
+    view.threads = run.threads;
+    return clothsim::run_viewer(view);
+#else
+    std::cerr << "clothsim: this build has no viewer; use --headless\n";
+    return 2;
+#endif
+  } catch (const clothsim::Error& e) {
+    std::cerr << "clothsim: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "clothsim: unexpected error: " << e.what() << "\n";
+    return 1;
+  }
+}

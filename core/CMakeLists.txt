@@ -1,0 +1,18 @@
+# The simulation library: no graphics, no window. Only scene_loader.cpp sees the JSON library.
+add_library(clothsim_core
+  src/cloth_model.cpp
+  src/cloth_state.cpp
+  src/sim_params.cpp
+  src/colliders.cpp
+  src/spatial_hash.cpp
+  src/step.cpp
+  src/cloth_metrics.cpp
+  src/cloth_mesh.cpp
+  src/obj_export.cpp
+  src/atomic_file.cpp
+  src/scene_loader.cpp
+)
+target_include_directories(clothsim_core PUBLIC include)
+target_link_libraries(clothsim_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE clothsim_options nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)

@@ -1,0 +1,34 @@
+#pragma once
+// Scene files: the plain description parsed from JSON, then built into a
+// model, colliders and parameters. The format is in docs/scene-format.md.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "clothsim/cloth_model.h"
+#include "clothsim/colliders.h"
+#include "clothsim/sim_params.h"
+
+namespace clothsim {
+
+struct Scene {
+  std::string source;  // file name (or a label) used in error messages
+  ClothSpec cloth;
+  SimParams params;
+  Colliders colliders;
+};
+
+// Grids whose estimated memory exceeds this are refused (bytes).
+inline constexpr double max_scene_memory_bytes = 2.0 * 1024 * 1024 * 1024;
+// Estimated bytes of model + state + workspace for a grid of `particles` masses.
+double estimated_memory_bytes(double particles);
+
+// Reads and validates a scene file. Throws SceneError naming the file, the JSON
+// path and what was expected.
+Scene load_scene(const std::filesystem::path& path);
+// The same from text; `source` names it in errors.
+Scene parse_scene(std::string_view json_text, const std::string& source);
+
+}  // namespace clothsim

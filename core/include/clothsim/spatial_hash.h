@@ -1,0 +1,53 @@
+#pragma once
+// Spatial hash of Part 4: space cut into boxes of size w x h x t; masses in
+// the same box are collision candidates. Built by counting sort into flat
+// arrays (cell_start / entries) that are allocated once and reused.
+#include <cstdint>
+#include <vector>
+
+#include "clothsim/cloth_state.h"
+#include "clothsim/vec3.h"
+
+namespace clothsim {
+
+// Integer box coordinates packed into 64 bits: 21 bits per axis, so every box
+// within about a million boxes of the origin has its own key. Integers, not a
+// float: a float key of x + y*K + z*K^2 rounds distinct boxes onto one value.
+using CellKey = std::uint64_t;
+CellKey cell_key(double x, double y, double z, const Vec3& box_size);
+inline CellKey cell_key(const Vec3& p, const Vec3& box_size) { return cell_key(p.x(), p.y(), p.z(), box_size); }
+
+class SpatialHash {
+ public:
+  // Sizes the arrays for `particle_count` masses; build() then allocates nothing.
+  void reserve(int particle_count);
+  void build(const Coords& position, const Vec3& box_size);
+
+  CellKey key_of(int particle) const { return key_[particle]; }
+  // Masses whose bucket matches `key`'s: [begin, end) into entries(); callers
+  // still compare key_of() because two boxes may share a bucket.
+  int bucket_begin(CellKey key) const { return cell_start_[bucket(key)]; }
+  int bucket_end(CellKey key) const { return cell_start_[bucket(key) + 1]; }
+  const std::vector<int>& entries() const { return entries_; }
+
+  // Calls fn(j) for every mass j != i in the same box as i.
+  template <class Fn>
+  void for_each_neighbour(int i, Fn&& fn) const {
+    const CellKey k = key_[i];
+    const std::uint32_t b = bucket(k);
+    for (int e = cell_start_[b]; e < cell_start_[b + 1]; ++e) {
+      const int j = entries_[e];
+      if (j != i && key_[j] == k) fn(j);
+    }
+  }
+
+ private:
+  std::uint32_t bucket(CellKey key) const;
+
+  std::uint32_t mask_ = 0;          // bucket count - 1 (a power of two)
+  std::vector<CellKey> key_;        // per mass
+  std::vector<int> cell_start_;     // per bucket, prefix sums; size buckets + 1
+  std::vector<int> entries_;        // masses grouped by bucket
+};
+
+}  // namespace clothsim

@@ -1,0 +1,71 @@
+#pragma once
+// One time step: step(model, colliders, params, state, workspace).
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "clothsim/cloth_model.h"
+#include "clothsim/cloth_state.h"
+#include "clothsim/colliders.h"
+#include "clothsim/sim_params.h"
+#include "clothsim/spatial_hash.h"
+
+namespace clothsim {
+
+// Seconds spent in each stage, accumulated until reset().
+struct StepProfile {
+  double forces = 0, integrate = 0, self_collision = 0, colliders = 0, provot = 0;
+  std::uint64_t steps = 0;
+  double total() const { return forces + integrate + self_collision + colliders + provot; }
+  void reset() { *this = StepProfile{}; }
+};
+
+// Scratch memory for one model, allocated once: step() allocates nothing.
+struct StepWorkspace {
+  explicit StepWorkspace(const ClothModel& model);
+  std::array<Coords, spring_family_count> family_force;  // N, force on slot a of each family
+  Coords correction;                                       // m, self-collision displacement
+  SpatialHash hash;
+  StepProfile profile;
+  int threads = 0;  // 0 = OpenMP's default; 1 = single thread
+};
+
+// The stepper stopped because the cloth became unusable.
+struct Instability {
+  bool unstable = false;
+  std::uint64_t step = 0;  // state.step_count at which it was found
+  int particle = -1;
+  std::string reason;
+};
+
+// Advances `state` by params.dt(): spring and external forces, damped Verlet,
+// self-collision, collisions with shapes, then the Provot constraint.
+void step(const ClothModel& model, const Colliders& colliders, const SimParams& params,
+          ClothState& state, StepWorkspace& workspace);
+
+// The stages, in order, for tests and benchmarks.
+void accumulate_spring_forces(const ClothModel& model, const SimParams& params,
+                              const ClothState& state, StepWorkspace& ws);
+void integrate_verlet(const ClothModel& model, const SimParams& params, ClothState& state,
+                      StepWorkspace& ws);
+void self_collide(const ClothModel& model, const SimParams& params, ClothState& state,
+                  StepWorkspace& ws);
+void collide_objects(const ClothModel& model, const Colliders& colliders, ClothState& state,
+                     const StepWorkspace& ws);
+void enforce_provot(const ClothModel& model, ClothState& state);
+
+// Provot 1995, section 5, for one spring: if |pb - pa| > 1.1 rest, moves the
+// ends back along their line, half each, or all to the free end.
+void provot_correct(Vec3& pa, bool a_pinned, Vec3& pb, bool b_pinned, double rest_length);
+
+// Non-finite positions, or a mass that moved farther than the cloth's size
+// in the last step. Returns unstable = false when all is well.
+Instability check_stability(const ClothModel& model, const ClothState& state);
+
+// Self-collision push on mass i from mass j (Part 4): the displacement that
+// puts i at 2 * thickness from j along their line, or zero when they are
+// already that far apart (or exactly coincide: no direction to push).
+Vec3 self_collision_push(const Vec3& pi, const Vec3& pj, double thickness);
+
+}  // namespace clothsim

@@ -1,0 +1,280 @@
+// The only file that includes the JSON library: it reads a scene file into a
+// Scene, checking every value and naming the file and JSON path of the first
+// one that is wrong.
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "clothsim/errors.h"
+#include "clothsim/scene.h"
+
+namespace clothsim {
+
+SceneError::SceneError(std::string file, std::string json_path, std::string message)
+    : Error(file + ": " + (json_path.empty() ? "" : json_path + ": ") + message),
+      file_(std::move(file)),
+      json_path_(std::move(json_path)),
+      message_(std::move(message)) {}
+
+double estimated_memory_bytes(double particles) {
+  // state 48 + model ~270 (rest positions, uv, flags, six spring families and
+  // the flat spring list, triangles) + workspace ~190 (family forces,
+  // corrections, hash), rounded up.
+  constexpr double bytes_per_particle = 512.0;
+  return particles * bytes_per_particle;
+}
+
+namespace {
+
+using nlohmann::json;
+
+std::string describe(const json& v) {
+  std::string text = v.dump();
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  return std::string(v.type_name()) + " " + text;
+}
+
+std::string join_path(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+// Reads values out of one file's JSON, failing with file + path + reason.
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& message) const {
+    throw SceneError(file_, path, message);
+  }
+
+  void require_object(const json& v, const std::string& path) const {
+    if (!v.is_object()) fail(path, "expected an object, got " + describe(v));
+  }
+
+  void reject_unknown_keys(const json& obj, const std::string& path,
+                           std::initializer_list<const char*> allowed) const {
+    for (const auto& [key, value] : obj.items()) {
+      bool known = false;
+      for (const char* a : allowed) known = known || key == a;
+      if (known) continue;
+      std::string list;
+      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      fail(join_path(path, key), "unknown key (expected one of: " + list + ")");
+    }
+  }
+
+  const json& required(const json& obj, const std::string& path, const char* key) const {
+    if (!obj.contains(key)) fail(join_path(path, key), "missing required key");
+    return obj.at(key);
+  }
+
+  double number(const json& v, const std::string& path) const {
+    if (!v.is_number()) fail(path, "expected a number, got " + describe(v));
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) fail(path, "expected a finite number, got " + v.dump());
+    return d;
+  }
+
+  double number_in(const json& v, const std::string& path, double lo, double hi, const char* range) const {
+    const double d = number(v, path);
+    if (!(d >= lo && d <= hi)) fail(path, std::string("expected a number ") + range + ", got " + v.dump());
+    return d;
+  }
+
+  double positive(const json& v, const std::string& path) const {
+    const double d = number(v, path);
+    if (!(d > 0)) fail(path, "expected a number > 0, got " + v.dump());
+    return d;
+  }
+
+  long long integer(const json& v, const std::string& path, long long lo, long long hi) const {
+    const double d = number(v, path);
+    if (d != std::floor(d)) fail(path, "expected a whole number, got " + v.dump());
+    if (d < static_cast<double>(lo) || d > static_cast<double>(hi))
+      fail(path, "expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                     ", got " + v.dump());
+    return static_cast<long long>(d);
+  }
+
+  bool boolean(const json& v, const std::string& path) const {
+    if (!v.is_boolean()) fail(path, "expected true or false, got " + describe(v));
+    return v.get<bool>();
+  }
+
+  Vec3 vec3(const json& v, const std::string& path) const {
+    if (!v.is_array() || v.size() != 3) fail(path, "expected an array of 3 numbers, got " + describe(v));
+    Vec3 out;
+    for (int k = 0; k < 3; ++k) out[k] = number(v[k], path + "[" + std::to_string(k) + "]");
+    return out;
+  }
+
+  double friction(const json& obj, const std::string& path) const {
+    if (!obj.contains("friction")) return 0.0;
+    return number_in(obj["friction"], join_path(path, "friction"), 0.0, 1.0, "in [0, 1]");
+  }
+
+ private:
+  std::string file_;
+};
+
+constexpr long long max_points_per_side = 100000;
+
+void read_cloth(const Reader& r, const json& c, Scene& scene) {
+  const std::string path = "cloth";
+  r.require_object(c, path);
+  r.reject_unknown_keys(c, path,
+                        {"width", "height", "num_width_points", "num_height_points", "thickness",
+                         "orientation", "pinned", "damping", "density", "ks", "enable_structural",
+                         "enable_shearing", "enable_bending"});
+  ClothSpec& cloth = scene.cloth;
+  SimParams& params = scene.params;
+  cloth.width = r.positive(r.required(c, path, "width"), "cloth.width");
+  cloth.height = r.positive(r.required(c, path, "height"), "cloth.height");
+  cloth.num_width_points = static_cast<int>(
+      r.integer(r.required(c, path, "num_width_points"), "cloth.num_width_points", 1, max_points_per_side));
+  cloth.num_height_points = static_cast<int>(
+      r.integer(r.required(c, path, "num_height_points"), "cloth.num_height_points", 1, max_points_per_side));
+  const double particles = double(cloth.num_width_points) * cloth.num_height_points;
+  const double bytes = estimated_memory_bytes(particles);
+  if (bytes > max_scene_memory_bytes) {
+    std::ostringstream msg;
+    msg << "a " << cloth.num_width_points << " x " << cloth.num_height_points << " grid needs about "
+        << std::fixed;
+    msg.precision(1);
+    msg << bytes / (1024.0 * 1024 * 1024) << " GiB, more than the limit of "
+        << max_scene_memory_bytes / (1024.0 * 1024 * 1024) << " GiB";
+    r.fail("cloth.num_width_points", msg.str());
+  }
+  if (c.contains("thickness"))
+    cloth.thickness = r.number_in(c["thickness"], "cloth.thickness", 0.0, std::numeric_limits<double>::max(), ">= 0");
+  if (c.contains("orientation")) {
+    const json& o = c["orientation"];
+    if (o == "horizontal" || o == 0) cloth.orientation = Orientation::horizontal;
+    else if (o == "vertical" || o == 1) cloth.orientation = Orientation::vertical;
+    else r.fail("cloth.orientation", "expected 0 (horizontal) or 1 (vertical), got " + describe(o));
+  }
+  if (c.contains("pinned")) {
+    const json& pins = c["pinned"];
+    if (!pins.is_array()) r.fail("cloth.pinned", "expected an array of [x, y] grid indices, got " + describe(pins));
+    for (std::size_t k = 0; k < pins.size(); ++k) {
+      const std::string pin_path = "cloth.pinned[" + std::to_string(k) + "]";
+      const json& pin = pins[k];
+      if (!pin.is_array() || pin.size() != 2) r.fail(pin_path, "expected [x, y], got " + describe(pin));
+      const int x = static_cast<int>(r.integer(pin[0], pin_path + "[0]", 0, cloth.num_width_points - 1));
+      const int y = static_cast<int>(r.integer(pin[1], pin_path + "[1]", 0, cloth.num_height_points - 1));
+      cloth.pinned.push_back({x, y});
+    }
+  }
+  if (c.contains("damping")) params.damping = r.number_in(c["damping"], "cloth.damping", 0.0, 100.0, "in [0, 100] (percent)");
+  if (c.contains("density")) params.density = r.positive(c["density"], "cloth.density");
+  if (c.contains("ks")) params.ks = r.number_in(c["ks"], "cloth.ks", 0.0, 1e12, "in [0, 1e12] (N/m)");
+  if (c.contains("enable_structural")) params.enable_structural = r.boolean(c["enable_structural"], "cloth.enable_structural");
+  if (c.contains("enable_shearing")) params.enable_shearing = r.boolean(c["enable_shearing"], "cloth.enable_shearing");
+  if (c.contains("enable_bending")) params.enable_bending = r.boolean(c["enable_bending"], "cloth.enable_bending");
+}
+
+// A collider key holds one object or an array of them; calls read(obj, path) for each.
+template <class ReadOne>
+void for_each_object(const Reader& r, const json& v, const std::string& key, ReadOne&& read) {
+  if (v.is_object()) {
+    read(v, key);
+    return;
+  }
+  if (!v.is_array()) r.fail(key, "expected an object or an array of objects, got " + describe(v));
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const std::string path = key + "[" + std::to_string(k) + "]";
+    r.require_object(v[k], path);
+    read(v[k], path);
+  }
+}
+
+Sphere read_sphere(const Reader& r, const json& s, const std::string& path) {
+  r.reject_unknown_keys(s, path, {"origin", "radius", "friction"});
+  Sphere sphere;
+  sphere.origin = r.vec3(r.required(s, path, "origin"), path + ".origin");
+  sphere.radius = r.positive(r.required(s, path, "radius"), path + ".radius");
+  sphere.friction = r.friction(s, path);
+  return sphere;
+}
+
+Plane read_plane(const Reader& r, const json& p, const std::string& path) {
+  r.reject_unknown_keys(p, path, {"point", "normal", "friction"});
+  Plane plane;
+  plane.point = r.vec3(r.required(p, path, "point"), path + ".point");
+  const Vec3 normal = r.vec3(r.required(p, path, "normal"), path + ".normal");
+  if (!(normal.norm() > 1e-12)) r.fail(path + ".normal", "expected a non-zero vector, got [0, 0, 0]");
+  plane.normal = normal.normalized();
+  plane.friction = r.friction(p, path);
+  return plane;
+}
+
+void read_simulation_keys(const Reader& r, const json& root, Scene& scene) {
+  SimParams& params = scene.params;
+  if (root.contains("frames_per_sec"))
+    params.frames_per_sec = static_cast<int>(r.integer(root["frames_per_sec"], "frames_per_sec", 1, 100000));
+  if (root.contains("simulation_steps"))
+    params.simulation_steps = static_cast<int>(r.integer(root["simulation_steps"], "simulation_steps", 1, 100000));
+  if (root.contains("gravity")) params.gravity = r.vec3(root["gravity"], "gravity");
+  if (root.contains("seed")) {
+    const json& s = root["seed"];
+    if (!s.is_number_unsigned()) r.fail("seed", "expected a whole number >= 0, got " + describe(s));
+    scene.cloth.seed = s.get<std::uint64_t>();
+  }
+  if (root.contains("self_collision")) {
+    const json& sc = root["self_collision"];
+    if (sc == true || sc == "point") params.self_collision = SelfCollisionMode::point;
+    else if (sc == false || sc == "off") params.self_collision = SelfCollisionMode::off;
+    else r.fail("self_collision", "expected true, false, \"off\" or \"point\", got " + describe(sc));
+  }
+}
+
+}  // namespace
+
+Scene parse_scene(std::string_view json_text, const std::string& source) {
+  const Reader r(source);
+  json root;
+  try {
+    root = json::parse(json_text.begin(), json_text.end());
+  } catch (const json::parse_error& e) {
+    std::string what = e.what();
+    const auto tag_end = what.find("] ");
+    r.fail("", "malformed JSON: " + (tag_end == std::string::npos ? what : what.substr(tag_end + 2)));
+  }
+  if (!root.is_object()) r.fail("", "expected a JSON object at the top level, got " + describe(root));
+  r.reject_unknown_keys(root, "",
+                        {"cloth", "sphere", "plane", "frames_per_sec", "simulation_steps", "gravity",
+                         "seed", "self_collision", "description"});
+  Scene scene;
+  scene.source = source;
+  read_cloth(r, r.required(root, "", "cloth"), scene);
+  if (root.contains("sphere"))
+    for_each_object(r, root["sphere"], "sphere", [&](const json& o, const std::string& p) {
+      scene.colliders.spheres.push_back(read_sphere(r, o, p));
+    });
+  if (root.contains("plane"))
+    for_each_object(r, root["plane"], "plane", [&](const json& o, const std::string& p) {
+      scene.colliders.planes.push_back(read_plane(r, o, p));
+    });
+  read_simulation_keys(r, root, scene);
+  if (root.contains("description") && !root["description"].is_string())
+    r.fail("description", "expected a string, got " + describe(root["description"]));
+  return scene;
+}
+
+Scene load_scene(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw SceneError(path.string(), "", "is a directory, not a scene file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path.string(), "", "cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw SceneError(path.string(), "", "cannot read the file");
+  return parse_scene(text.str(), path.string());
+}
+
+}  // namespace clothsim

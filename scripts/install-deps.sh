@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages clothsim needs to build, test and run.
+# Usage: scripts/install-deps.sh [build|test|all]  (default: all)
+set -euo pipefail
+what="${1:-all}"
+
+build_pkgs=(cmake g++ make pkg-config libeigen3-dev nlohmann-json3-dev libcli11-dev
+  libstb-dev libomp-dev libglfw3-dev libimgui-dev libepoxy-dev libgl-dev)
+test_pkgs=(libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri
+  libglx-mesa0 clang libclang-rt-14-dev)
+
+pkgs=("${build_pkgs[@]}")
+[ "$what" = build ] || pkgs+=("${test_pkgs[@]}")
+
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
+  $SUDO apt-get update
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,36 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit and end-to-end tests of the core library (no graphics).
+set(CORE_TESTS
+  cloth_model_test
+  step_test
+  colliders_test
+  spatial_hash_test
+  self_collision_test
+  provot_test
+  scene_loader_test
+  obj_export_test
+  cloth_metrics_test
+  reference_step_test
+  scenes_end_to_end_test
+)
+foreach(t ${CORE_TESTS})
+  add_executable(${t} ${t}.cpp)
+  target_link_libraries(${t} PRIVATE clothsim_core test_support clothsim_options GTest::gtest_main)
+  gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "CLOTHSIM_SCENE_DIR=${CMAKE_SOURCE_DIR}/scene")
+endforeach()
+
+add_library(test_support STATIC test_support.cpp reference_step.cpp)
+target_include_directories(test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_support PUBLIC clothsim_core PRIVATE clothsim_options)
+target_compile_definitions(test_support PRIVATE CLOTHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Viewer tests (real window under Xvfb) and reliability tests live in their own folders.
+if(TARGET clothsim_viewer)
+  add_subdirectory(viewer)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reliability/CMakeLists.txt)
+  add_subdirectory(reliability)
+endif()

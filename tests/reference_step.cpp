@@ -1,0 +1,75 @@
+#include "reference_step.h"
+
+#include <cmath>
+
+#include "clothsim/spatial_hash.h"
+#include "clothsim/step.h"
+
+namespace clothsim::test {
+
+ReferenceState reference_initial_state(const ClothModel& model) {
+  return {model.rest_position, model.rest_position};
+}
+
+namespace {
+
+void self_collide_reference(const ClothModel& model, const SimParams& params, ReferenceState& s,
+                            SelfCollisionOrder order) {
+  const int n = model.particle_count;
+  const Vec3 box = model.hash_box_size();
+  // Box membership is fixed from the positions at the start of the stage.
+  std::vector<CellKey> key(n);
+  for (int i = 0; i < n; ++i) key[i] = cell_key(s.position[i], box);
+  const std::vector<Vec3> before = s.position;
+  const std::vector<Vec3>& seen = order == SelfCollisionOrder::jacobi ? before : s.position;
+  for (int i = 0; i < n; ++i) {
+    if (model.pinned[i]) continue;
+    Vec3 sum = Vec3::Zero();
+    int touching = 0;
+    for (int j = 0; j < n; ++j) {
+      if (j == i || key[j] != key[i]) continue;
+      const double dist = (seen[i] - seen[j]).norm();
+      if (dist >= 2 * model.thickness || dist == 0.0) continue;
+      sum += (seen[i] - seen[j]) / dist * (2 * model.thickness - dist);
+      ++touching;
+    }
+    if (touching) s.position[i] += sum / touching / params.simulation_steps;
+  }
+}
+
+}  // namespace
+
+void reference_step(const ClothModel& model, const Colliders& colliders, const SimParams& params,
+                    ReferenceState& s, SelfCollisionOrder order) {
+  const int n = model.particle_count;
+  const double mass = model.point_mass(params), dt = params.dt();
+  // forces
+  std::vector<Vec3> force(n, mass * params.gravity);
+  for (std::size_t k = 0; k < model.spring_count(); ++k) {
+    if (!params.spring_type_enabled(static_cast<int>(model.spring_type[k]))) continue;
+    const int a = model.spring_a[k], b = model.spring_b[k];
+    const Vec3 ab = s.position[b] - s.position[a];
+    const double len = ab.norm();
+    const Vec3 f = params.ks * (len - model.spring_rest_length[k]) * ab / len;
+    force[a] += f;
+    force[b] -= f;
+  }
+  // damped Verlet
+  for (int i = 0; i < n; ++i) {
+    if (model.pinned[i]) continue;
+    const Vec3 next = s.position[i] + (1 - params.damping / 100) * (s.position[i] - s.last_position[i]) +
+                      force[i] / mass * dt * dt;
+    s.last_position[i] = s.position[i];
+    s.position[i] = next;
+  }
+  if (params.self_collision != SelfCollisionMode::off) self_collide_reference(model, params, s, order);
+  for (int i = 0; i < n; ++i)
+    if (!model.pinned[i]) s.position[i] = collide_all(colliders, s.position[i], s.last_position[i]);
+  // Provot, in spring-list order
+  for (std::size_t k = 0; k < model.spring_count(); ++k) {
+    const int a = model.spring_a[k], b = model.spring_b[k];
+    provot_correct(s.position[a], model.pinned[a], s.position[b], model.pinned[b], model.spring_rest_length[k]);
+  }
+}
+
+}  // namespace clothsim::test

@@ -1,0 +1,1 @@
+# Placeholder until the viewer lands (issue 3): no target yet.
