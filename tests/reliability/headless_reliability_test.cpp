@@ -1,0 +1,306 @@
+// The headless runner as a user meets it: the clothsim binary run as a child
+// process on hostile scenes and hostile output paths. It must exit with 2 (a
+// user error, one clear line) or 3 (the simulation became unstable), never
+// crash, never write a non-finite number, and never damage what is already there.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_process.h"
+#include "clothsim/scene.h"
+
+namespace fs = std::filesystem;
+using clothsim::test::clothsim_binary;
+using clothsim::test::fresh_temp_dir;
+using clothsim::test::has_non_finite_token;
+using clothsim::test::ProcessResult;
+using clothsim::test::read_text;
+using clothsim::test::run_process;
+using clothsim::test::write_text;
+
+namespace {
+
+fs::path data(const std::string& name) { return fs::path(CLOTHSIM_RELIABILITY_DATA) / name; }
+
+ProcessResult clothsim(const std::vector<std::string>& args, const fs::path& work) {
+  return run_process(clothsim_binary(), args, work);
+}
+
+std::vector<fs::path> files_in(const fs::path& dir) {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// Every regular file below `dir` with its contents, to check nothing changed.
+std::vector<std::pair<std::string, std::string>> snapshot(const fs::path& dir) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) out.emplace_back(fs::relative(e.path(), dir).string(), read_text(e.path()));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+int count_lines(const std::string& text) {
+  int n = 0;
+  for (char c : text) n += c == '\n';
+  return n;
+}
+
+bool has_temp_files(const fs::path& dir) {
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.path().extension() == ".tmp") return true;
+  return false;
+}
+
+class HeadlessReliability : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    work = fresh_temp_dir(std::string("rel_") + info->name());
+  }
+  void TearDown() override { fs::remove_all(work); }
+  fs::path work;
+};
+
+// --- instability guard -------------------------------------------------------
+
+TEST_F(HeadlessReliability, ExplodingSceneExitsWithCode3AndNamesTheStep) {
+  const fs::path out = work / "frames", summary = work / "summary.json";
+  const ProcessResult r = clothsim({"--headless", "-f", data("explode.json").string(), "--frames", "200",
+                                    "--export-obj", out.string(), "--summary", summary.string()},
+                                   work);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("unstable at step "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("try a smaller ks or more simulation_steps"), std::string::npos) << r.err;
+
+  // the summary says what happened and where, and holds no non-finite number
+  ASSERT_TRUE(fs::exists(summary));
+  const std::string summary_text = read_text(summary);
+  EXPECT_FALSE(has_non_finite_token(summary_text)) << summary_text;
+  const nlohmann::json s = nlohmann::json::parse(summary_text);
+  EXPECT_EQ(s["finite"], false);
+  ASSERT_TRUE(s.contains("unstable"));
+  const auto step = s["unstable"]["step"].get<std::uint64_t>();
+  EXPECT_GT(step, 0u);
+  EXPECT_NE(r.err.find("unstable at step " + std::to_string(step) + ":"), std::string::npos) << r.err;
+  EXPECT_LT(s["frames"].get<long>(), 200) << "it should stop at the first unstable frame";
+  for (const char* key : {"centroid", "lowest_point", "max_stretch"})
+    EXPECT_TRUE(s[key].is_null() || !has_non_finite_token(s[key].dump())) << key;
+
+  // every exported frame is finite and complete: vertices, normals, uvs, faces
+  const std::vector<fs::path> frames = files_in(out);
+  ASSERT_FALSE(frames.empty());
+  for (const fs::path& f : frames) {
+    EXPECT_EQ(f.extension(), ".obj") << f;
+    const std::string obj = read_text(f);
+    EXPECT_FALSE(has_non_finite_token(obj)) << f;
+    std::istringstream lines(obj);
+    int v = 0, faces = 0;
+    for (std::string line; std::getline(lines, line);) {
+      v += line.rfind("v ", 0) == 0;
+      faces += line.rfind("f ", 0) == 0;
+    }
+    EXPECT_EQ(v, 100) << f;
+    EXPECT_EQ(faces, 2 * 9 * 9) << f;
+  }
+}
+
+TEST_F(HeadlessReliability, ExplodingSceneStdoutSummaryIsValidJson) {
+  const ProcessResult r = clothsim({"--headless", "-f", data("explode.json").string(), "--frames", "50"}, work);
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_FALSE(has_non_finite_token(r.out)) << r.out;
+  EXPECT_NO_THROW((void)nlohmann::json::parse(r.out)) << r.out;
+}
+
+// --- memory limit -------------------------------------------------------------
+
+TEST_F(HeadlessReliability, GridTooLargeIsRefusedWithTheEstimate) {
+  const ProcessResult r = clothsim({"--headless", "-f", data("grid_too_large.json").string(), "--frames", "1"}, work);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  // the estimate, in GiB with one decimal, as the library computes it
+  char estimate[64];
+  std::snprintf(estimate, sizeof estimate, "needs about %.1f GiB",
+                clothsim::estimated_memory_bytes(1e10) / (1024.0 * 1024 * 1024));
+  EXPECT_NE(r.err.find(estimate), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("100000 x 100000"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("limit of 2.0 GiB"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cloth.num_width_points"), std::string::npos) << r.err;
+}
+
+TEST_F(HeadlessReliability, GridOneStepOverTheLimitIsRefused) {
+  // the largest square grid whose estimate fits, then one more point per side
+  int side = 1;
+  while (clothsim::estimated_memory_bytes(double(side + 1) * (side + 1)) <= clothsim::max_scene_memory_bytes) ++side;
+  EXPECT_GT(clothsim::estimated_memory_bytes(double(side + 1) * (side + 1)), clothsim::max_scene_memory_bytes);
+  // a grid one row past the limit is refused
+  const fs::path scene = work / "over.json";
+  write_text(scene, "{\"cloth\": {\"width\": 1, \"height\": 1, \"num_width_points\": " + std::to_string(side + 1) +
+                        ", \"num_height_points\": " + std::to_string(side + 1) + "}}");
+  const ProcessResult r = clothsim({"--headless", "-f", scene.string(), "--frames", "0"}, work);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("GiB"), std::string::npos) << r.err;
+}
+
+// --- nothing lost: export directories ----------------------------------------
+
+TEST_F(HeadlessReliability, ExportIntoNonEmptyDirectoryIsRefusedWithoutForce) {
+  const fs::path out = work / "frames";
+  fs::create_directories(out);
+  write_text(out / "notes.txt", "mine, keep me\n");
+  write_text(out / "frame_000000.obj", "an earlier export\n");
+  const auto before = snapshot(out);
+
+  const ProcessResult r = clothsim(
+      {"--headless", "-f", data("small.json").string(), "--frames", "3", "--export-obj", out.string()}, work);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(out.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
+  EXPECT_EQ(snapshot(out), before) << "a refused export must not touch the directory";
+}
+
+TEST_F(HeadlessReliability, ExportIntoNonEmptyDirectoryIsAcceptedWithForce) {
+  const fs::path out = work / "frames";
+  fs::create_directories(out);
+  write_text(out / "notes.txt", "mine, keep me\n");
+  write_text(out / "frame_000000.obj", "an earlier export\n");
+
+  const ProcessResult r = clothsim({"--headless", "-f", data("small.json").string(), "--frames", "3",
+                                    "--export-obj", out.string(), "--force"},
+                                   work);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_text(out / "notes.txt"), "mine, keep me\n") << "--force overwrites frames, nothing else";
+  for (int f = 0; f <= 3; ++f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06d.obj", f);
+    ASSERT_TRUE(fs::exists(out / name)) << name;
+    EXPECT_EQ(read_text(out / name).rfind("# clothsim 6 x 5", 0), 0u) << name;
+  }
+  EXPECT_FALSE(has_temp_files(out));
+}
+
+TEST_F(HeadlessReliability, ExportIntoEmptyExistingDirectoryNeedsNoForce) {
+  const fs::path out = work / "frames";
+  fs::create_directories(out);
+  const ProcessResult r = clothsim(
+      {"--headless", "-f", data("small.json").string(), "--frames", "2", "--export-obj", out.string()}, work);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(files_in(out).size(), 3u);
+}
+
+TEST_F(HeadlessReliability, ExportUnderARegularFileFailsAndLeavesEarlierFilesIntact) {
+  // an earlier, successful export
+  const fs::path out = work / "frames";
+  ProcessResult r = clothsim(
+      {"--headless", "-f", data("small.json").string(), "--frames", "2", "--export-obj", out.string()}, work);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto before = snapshot(work);
+
+  // a directory below one of its files cannot exist, even for root
+  const fs::path bad = out / "frame_000001.obj" / "sub";
+  r = clothsim({"--headless", "-f", data("small.json").string(), "--frames", "2", "--export-obj", bad.string()},
+               work);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("clothsim: cannot write " + bad.string() + ": ", 0), 0u) << r.err;
+  EXPECT_EQ(snapshot(work), before) << "earlier files must be left as they were";
+}
+
+TEST_F(HeadlessReliability, ExportPathThatIsARegularFileFails) {
+  const fs::path file = work / "not_a_dir";
+  write_text(file, "precious\n");
+  const ProcessResult r = clothsim(
+      {"--headless", "-f", data("small.json").string(), "--frames", "1", "--export-obj", file.string()}, work);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("not a directory"), std::string::npos) << r.err;
+  EXPECT_EQ(read_text(file), "precious\n");
+}
+
+// --- nothing lost: the summary file -------------------------------------------
+
+TEST_F(HeadlessReliability, SummaryUnderARegularFileFailsCleanly) {
+  const fs::path blocker = work / "blocker";
+  write_text(blocker, "precious\n");
+  const fs::path out = work / "frames";
+  const fs::path bad = blocker / "summary.json";
+  const ProcessResult r = clothsim({"--headless", "-f", data("small.json").string(), "--frames", "2",
+                                    "--export-obj", out.string(), "--summary", bad.string()},
+                                   work);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("clothsim: cannot write " + bad.string() + ": ", 0), 0u) << r.err;
+  EXPECT_EQ(read_text(blocker), "precious\n");
+  // the frames written before the failure are complete, and no temporary is left behind
+  EXPECT_EQ(files_in(out).size(), 3u);
+  for (const fs::path& f : files_in(out)) EXPECT_EQ(read_text(f).rfind("# clothsim 6 x 5", 0), 0u) << f;
+  EXPECT_FALSE(has_temp_files(work));
+}
+
+TEST_F(HeadlessReliability, SummaryOverAnExistingFileIsReplacedWhole) {
+  const fs::path summary = work / "summary.json";
+  write_text(summary, "old\n");
+  const ProcessResult r = clothsim(
+      {"--headless", "-f", data("small.json").string(), "--frames", "2", "--summary", summary.string()}, work);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json s = nlohmann::json::parse(read_text(summary));
+  EXPECT_EQ(s["frames"], 2);
+  EXPECT_EQ(s["finite"], true);
+  EXPECT_FALSE(has_temp_files(work));
+}
+
+// --- hostile scene files through the front end ---------------------------------
+
+// Every seed of the fuzzer's corpus, every shipped scene and every input the
+// fuzzer ever crashed on: exit 0 (runs), 2 (one-line error) or 3 (unstable).
+TEST_F(HeadlessReliability, HostileSceneFilesNeverCrashTheBinary) {
+  std::vector<fs::path> inputs;
+  for (const fs::path dir : {fs::path(CLOTHSIM_FUZZ_CORPUS), data("fuzz_regressions")})
+    for (const auto& e : fs::directory_iterator(dir)) inputs.push_back(e.path());
+  std::sort(inputs.begin(), inputs.end());
+  ASSERT_GT(inputs.size(), 20u);
+  for (const fs::path& in : inputs) {
+    const ProcessResult r = clothsim({"--headless", "-f", in.string(), "--frames", "2"}, work);
+    EXPECT_FALSE(r.signalled) << in << ": killed by signal " << r.exit_code - 128;
+    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 2 || r.exit_code == 3)
+        << in << ": exit " << r.exit_code << "\n" << r.err;
+    if (r.exit_code == 2) {
+      EXPECT_EQ(count_lines(r.err), 1) << in << ": " << r.err;
+      EXPECT_EQ(r.err.rfind("clothsim: " + in.string() + ": ", 0), 0u) << in << ": " << r.err;
+    }
+    if (r.exit_code != 2) EXPECT_FALSE(has_non_finite_token(r.out)) << in;
+  }
+}
+
+TEST_F(HeadlessReliability, DeeplyNestedSceneIsAnErrorNotAStackOverflow) {
+  // regression: the loader's error message dumped the offending value
+  // recursively; 100000 levels of [ overflowed the stack (SIGSEGV).
+  const int depth = 500000;
+  const fs::path scene = work / "deep.json";
+  write_text(scene, "{\"cloth\": " + std::string(depth, '[') + std::string(depth, ']') + "}");
+  const ProcessResult r = clothsim({"--headless", "-f", scene.string(), "--frames", "1"}, work);
+  EXPECT_FALSE(r.signalled) << "killed by signal " << r.exit_code - 128;
+  EXPECT_EQ(r.exit_code, 2) << r.err.substr(0, 300);
+  EXPECT_EQ(r.err.rfind("clothsim: " + scene.string() + ": cloth: expected an object, got array [[[[", 0), 0u)
+      << r.err.substr(0, 300);
+}
+
+TEST_F(HeadlessReliability, MissingAndDirectoryScenesAreOneLineErrors) {
+  ProcessResult r = clothsim({"--headless", "-f", (work / "nope.json").string(), "--frames", "1"}, work);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "clothsim: " + (work / "nope.json").string() + ": cannot open the file\n");
+  r = clothsim({"--headless", "-f", work.string(), "--frames", "1"}, work);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "clothsim: " + work.string() + ": is a directory, not a scene file\n");
+}
+
+}  // namespace
