@@ -28,7 +28,9 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 # Warnings and optimisation shared by every target of the project.
 add_library(clothsim_options INTERFACE)
-target_compile_options(clothsim_options INTERFACE -Wall -Wextra -Wpedantic
+# -ffp-contract=off: no fused multiply-add contraction, so vectorised and scalar
+# code round identically and the fast step matches the reference bit for bit.
+target_compile_options(clothsim_options INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off
   $<$<CONFIG:Release>:-O3>)
 if(CLOTHSIM_HAS_MARCH_NATIVE)
   target_compile_options(clothsim_options INTERFACE -march=native)

@@ -1,6 +1,7 @@
 #include "reference_step.h"
 
 #include <cmath>
+#include <unordered_map>
 
 #include "clothsim/spatial_hash.h"
 #include "clothsim/step.h"
@@ -18,19 +19,19 @@ void self_collide_reference(const ClothModel& model, const SimParams& params, Re
   const int n = model.particle_count;
   const Vec3 box = model.hash_box_size();
   // Box membership is fixed from the positions at the start of the stage.
-  std::vector<CellKey> key(n);
-  for (int i = 0; i < n; ++i) key[i] = cell_key(s.position[i], box);
+  std::unordered_map<CellKey, std::vector<int>> boxes;
+  for (int i = 0; i < n; ++i) boxes[cell_key(s.position[i], box)].push_back(i);
   const std::vector<Vec3> before = s.position;
   const std::vector<Vec3>& seen = order == SelfCollisionOrder::jacobi ? before : s.position;
   for (int i = 0; i < n; ++i) {
     if (model.pinned[i]) continue;
     Vec3 sum = Vec3::Zero();
     int touching = 0;
-    for (int j = 0; j < n; ++j) {
-      if (j == i || key[j] != key[i]) continue;
+    for (int j : boxes[cell_key(before[i], box)]) {
+      if (j == i) continue;
       const double dist = (seen[i] - seen[j]).norm();
       if (dist >= 2 * model.thickness || dist == 0.0) continue;
-      sum += (seen[i] - seen[j]) / dist * (2 * model.thickness - dist);
+      sum += (seen[i] - seen[j]) * ((2 * model.thickness - dist) / dist);
       ++touching;
     }
     if (touching) s.position[i] += sum / touching / params.simulation_steps;
@@ -49,8 +50,8 @@ void reference_step(const ClothModel& model, const Colliders& colliders, const S
     if (!params.spring_type_enabled(static_cast<int>(model.spring_type[k]))) continue;
     const int a = model.spring_a[k], b = model.spring_b[k];
     const Vec3 ab = s.position[b] - s.position[a];
-    const double len = ab.norm();
-    const Vec3 f = params.ks * (len - model.spring_rest_length[k]) * ab / len;
+    const double len = std::sqrt(ab.x() * ab.x() + ab.y() * ab.y() + ab.z() * ab.z());
+    const Vec3 f = params.ks * (len - model.spring_rest_length[k]) / len * ab;
     force[a] += f;
     force[b] -= f;
   }
@@ -58,7 +59,7 @@ void reference_step(const ClothModel& model, const Colliders& colliders, const S
   for (int i = 0; i < n; ++i) {
     if (model.pinned[i]) continue;
     const Vec3 next = s.position[i] + (1 - params.damping / 100) * (s.position[i] - s.last_position[i]) +
-                      force[i] / mass * dt * dt;
+                      force[i] * (dt * dt / mass);
     s.last_position[i] = s.position[i];
     s.position[i] = next;
   }

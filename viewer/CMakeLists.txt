@@ -1,1 +1,61 @@
-# Placeholder until the viewer lands (issue 3): no target yet.
+# The interactive viewer (issue 3): GLFW window, OpenGL 3.3 core via libepoxy,
+# Dear ImGui panel. Two libraries:
+#   clothsim_viewer_logic  camera maths, key scripts, CPU-side mesh buffers, the
+#                          simulation session: no GL, unit-tested without a window
+#   clothsim_viewer        the window, renderer, shaders, panel and screenshots
+pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+add_library(clothsim_viewer_logic STATIC
+  src/camera.cpp
+  src/key_script.cpp
+  src/mesh_buffers.cpp
+  src/sim_session.cpp
+)
+target_include_directories(clothsim_viewer_logic PUBLIC include PRIVATE src)
+target_link_libraries(clothsim_viewer_logic PUBLIC clothsim_core PRIVATE clothsim_options)
+
+# Debian ships the ImGui backends as example sources, sometimes gzipped: copy or
+# decompress them into the build tree at configure time.
+set(IMGUI_BACKEND_SRC_DIR /usr/share/doc/libimgui-dev/examples/backends CACHE PATH
+    "Directory holding imgui_impl_glfw.cpp and imgui_impl_opengl3.cpp (or .cpp.gz)")
+set(IMGUI_BACKEND_SOURCES)
+foreach(backend imgui_impl_glfw imgui_impl_opengl3)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/imgui_backends/${backend}.cpp)
+  if(EXISTS ${IMGUI_BACKEND_SRC_DIR}/${backend}.cpp)
+    configure_file(${IMGUI_BACKEND_SRC_DIR}/${backend}.cpp ${out} COPYONLY)
+  elseif(EXISTS ${IMGUI_BACKEND_SRC_DIR}/${backend}.cpp.gz)
+    find_program(GZIP_EXECUTABLE gzip REQUIRED)
+    file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/imgui_backends)
+    execute_process(COMMAND ${GZIP_EXECUTABLE} -dc ${IMGUI_BACKEND_SRC_DIR}/${backend}.cpp.gz
+                    OUTPUT_FILE ${out} RESULT_VARIABLE gz_result)
+    if(NOT gz_result EQUAL 0)
+      message(FATAL_ERROR "cannot decompress ${IMGUI_BACKEND_SRC_DIR}/${backend}.cpp.gz")
+    endif()
+  else()
+    message(FATAL_ERROR "ImGui backend ${backend}.cpp not found in ${IMGUI_BACKEND_SRC_DIR} "
+                        "(install libimgui-dev or set IMGUI_BACKEND_SRC_DIR)")
+  endif()
+  list(APPEND IMGUI_BACKEND_SOURCES ${out})
+endforeach()
+# The OpenGL backend uses libepoxy's declarations instead of its bundled loader.
+set_source_files_properties(${IMGUI_BACKEND_SOURCES} PROPERTIES
+  COMPILE_DEFINITIONS IMGUI_IMPL_OPENGL_LOADER_CUSTOM
+  COMPILE_OPTIONS "-include;epoxy/gl.h;-w")
+
+add_library(clothsim_viewer STATIC
+  src/viewer.cpp
+  src/app.cpp
+  src/window.cpp
+  src/renderer.cpp
+  src/shader_program.cpp
+  src/panel.cpp
+  src/screenshot.cpp
+  ${IMGUI_BACKEND_SOURCES}
+)
+target_include_directories(clothsim_viewer PUBLIC include PRIVATE src /usr/include/imgui/backends)
+target_link_libraries(clothsim_viewer
+  PUBLIC clothsim_core
+  PRIVATE clothsim_viewer_logic clothsim_options PkgConfig::GLFW3 PkgConfig::EPOXY PkgConfig::IMGUI
+          PkgConfig::STB)

@@ -240,7 +240,7 @@ Scene parse_scene(std::string_view json_text, const std::string& source) {
   json root;
   try {
     root = json::parse(json_text.begin(), json_text.end());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, and numbers too large for a double
     std::string what = e.what();
     const auto tag_end = what.find("] ");
     r.fail("", "malformed JSON: " + (tag_end == std::string::npos ? what : what.substr(tag_end + 2)));

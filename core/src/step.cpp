@@ -95,8 +95,14 @@ void integrate_verlet(const ClothModel& model, const SimParams& params, ClothSta
 #pragma omp parallel for simd num_threads(thread_count(ws)) if (n >= parallel_threshold) schedule(static)
     for (int p = 0; p < n; ++p) {
       double force = external;
-      for (int k = 0; k < families; ++k) force += fam_force[k][p] - fam_force[k][p + fam_offset[k]];
-      next[p] = cur[p] + free_weight[p] * (keep * (cur[p] - next[p]) + force * dt2_over_m);
+      // as end a of each family's spring at slot p, then end b of the one at p + offset:
+      // the order the flat spring list visits them, so sums round the same way
+      for (int k = 0; k < families; ++k) {
+        force += fam_force[k][p];
+        force -= fam_force[k][p + fam_offset[k]];
+      }
+      const double w = free_weight[p];
+      next[p] = cur[p] + w * keep * (cur[p] - next[p]) + w * force * dt2_over_m;
     }
     std::swap(state.position[axis], state.last_position[axis]);
   }

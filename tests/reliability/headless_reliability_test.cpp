@@ -4,6 +4,7 @@
 // crash, never write a non-finite number, and never damage what is already there.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <set>
@@ -53,6 +54,21 @@ int count_lines(const std::string& text) {
   int n = 0;
   for (char c : text) n += c == '\n';
   return n;
+}
+
+std::string last_line(const std::string& text) {
+  const std::string t = !text.empty() && text.back() == '\n' ? text.substr(0, text.size() - 1) : text;
+  const auto nl = t.rfind('\n');
+  return nl == std::string::npos ? t : t.substr(nl + 1);
+}
+
+// Every number in a JSON document is finite (nlohmann writes NaN and inf as null,
+// so this walks the parsed numbers of our own summary).
+bool all_numbers_finite(const nlohmann::json& j) {
+  if (j.is_number_float()) return std::isfinite(j.get<double>());
+  if (j.is_structured())
+    for (const auto& v : j) if (!all_numbers_finite(v)) return false;
+  return true;
 }
 
 bool has_temp_files(const fs::path& dir) {
@@ -118,7 +134,7 @@ TEST_F(HeadlessReliability, ExplodingSceneStdoutSummaryIsValidJson) {
   const ProcessResult r = clothsim({"--headless", "-f", data("explode.json").string(), "--frames", "50"}, work);
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_FALSE(has_non_finite_token(r.out)) << r.out;
-  EXPECT_NO_THROW((void)nlohmann::json::parse(r.out)) << r.out;
+  EXPECT_TRUE(nlohmann::json::accept(r.out)) << r.out;
 }
 
 // --- memory limit -------------------------------------------------------------
@@ -237,8 +253,8 @@ TEST_F(HeadlessReliability, SummaryUnderARegularFileFailsCleanly) {
                                     "--export-obj", out.string(), "--summary", bad.string()},
                                    work);
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(count_lines(r.err), 1) << r.err;
-  EXPECT_EQ(r.err.rfind("clothsim: cannot write " + bad.string() + ": ", 0), 0u) << r.err;
+  // after the progress lines, one line saying what could not be written
+  EXPECT_EQ(last_line(r.err).rfind("clothsim: cannot write " + bad.string() + ": ", 0), 0u) << r.err;
   EXPECT_EQ(read_text(blocker), "precious\n");
   // the frames written before the failure are complete, and no temporary is left behind
   EXPECT_EQ(files_in(out).size(), 3u);
@@ -264,7 +280,7 @@ TEST_F(HeadlessReliability, SummaryOverAnExistingFileIsReplacedWhole) {
 // fuzzer ever crashed on: exit 0 (runs), 2 (one-line error) or 3 (unstable).
 TEST_F(HeadlessReliability, HostileSceneFilesNeverCrashTheBinary) {
   std::vector<fs::path> inputs;
-  for (const fs::path dir : {fs::path(CLOTHSIM_FUZZ_CORPUS), data("fuzz_regressions")})
+  for (const fs::path& dir : {fs::path(CLOTHSIM_FUZZ_CORPUS), data("fuzz_regressions")})
     for (const auto& e : fs::directory_iterator(dir)) inputs.push_back(e.path());
   std::sort(inputs.begin(), inputs.end());
   ASSERT_GT(inputs.size(), 20u);
@@ -277,7 +293,15 @@ TEST_F(HeadlessReliability, HostileSceneFilesNeverCrashTheBinary) {
       EXPECT_EQ(count_lines(r.err), 1) << in << ": " << r.err;
       EXPECT_EQ(r.err.rfind("clothsim: " + in.string() + ": ", 0), 0u) << in << ": " << r.err;
     }
-    if (r.exit_code != 2) EXPECT_FALSE(has_non_finite_token(r.out)) << in;
+    if (r.exit_code != 2) {
+      // the printed summary is valid JSON with only finite numbers
+      ASSERT_TRUE(nlohmann::json::accept(r.out)) << in << ": " << r.out;
+      const nlohmann::json s = nlohmann::json::parse(r.out);
+      EXPECT_TRUE(all_numbers_finite(s)) << in << ": " << r.out;
+      EXPECT_EQ(s["finite"], r.exit_code == 0) << in;
+      for (const char* key : {"centroid", "lowest_point", "max_stretch"})
+        EXPECT_FALSE(has_non_finite_token(s[key].dump())) << in << ": " << key;
+    }
   }
 }
 

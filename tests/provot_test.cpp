@@ -1,0 +1,59 @@
+#include <gtest/gtest.h>
+
+#include "clothsim/cloth_metrics.h"
+#include "clothsim/step.h"
+
+namespace clothsim {
+namespace {
+
+// rest 1, stretched to 1.5: 0.4 over the 1.1 limit
+TEST(Provot, BothFreeSplitTheCorrection) {
+  Vec3 a(0, 0, 0), b(1.5, 0, 0);
+  provot_correct(a, false, b, false, 1.0);
+  EXPECT_NEAR(a.x(), 0.2, 1e-15);
+  EXPECT_NEAR(b.x(), 1.3, 1e-15);
+  EXPECT_NEAR((b - a).norm(), 1.1, 1e-15);
+}
+
+TEST(Provot, OnePinnedMovesOnlyTheFreeEnd) {
+  Vec3 a(0, 0, 0), b(0, 1.5, 0);
+  provot_correct(a, true, b, false, 1.0);
+  EXPECT_EQ(a, Vec3(0, 0, 0));
+  EXPECT_NEAR(b.y(), 1.1, 1e-15);
+  Vec3 c(0, 0, 0), d(0, 0, 1.5);
+  provot_correct(c, false, d, true, 1.0);
+  EXPECT_EQ(d, Vec3(0, 0, 1.5));
+  EXPECT_NEAR(c.z(), 0.4, 1e-15);
+}
+
+TEST(Provot, BothPinnedOrShortEnoughAreLeftAlone) {
+  Vec3 a(0, 0, 0), b(1.5, 0, 0);
+  provot_correct(a, true, b, true, 1.0);
+  EXPECT_EQ(b, Vec3(1.5, 0, 0));
+  Vec3 c(0, 0, 0), d(1.09, 0, 0);
+  provot_correct(c, false, d, false, 1.0);
+  EXPECT_EQ(d, Vec3(1.09, 0, 0));
+  EXPECT_EQ(c, Vec3(0, 0, 0));
+}
+
+TEST(Provot, EnforcedOnEverySpringOfAStretchedCloth) {
+  // A 2 x 2 cloth with one corner yanked away: after one pass no spring that
+  // touches only the yanked mass's neighbourhood in order is past 1.1.
+  ClothSpec spec;
+  spec.num_width_points = 2;
+  spec.num_height_points = 2;
+  spec.pinned = {{0, 0}};
+  const ClothModel model = build_cloth_model(spec);
+  ClothState s = model.initial_state();
+  s.set(3, {1.3, 1.0, 1.3});
+  enforce_provot(model, s);
+  EXPECT_EQ(s.get(0), model.rest_position[0]);
+  // the last spring visited is exactly at its limit or shorter
+  const std::size_t last = model.spring_count() - 1;
+  const double len = (s.get(model.spring_a[last]) - s.get(model.spring_b[last])).norm();
+  EXPECT_LE(len, 1.1 * model.spring_rest_length[last] + 1e-12);
+  EXPECT_LT(max_stretch(model, s), 1.3);
+}
+
+}  // namespace
+}  // namespace clothsim

@@ -1,0 +1,90 @@
+// The library's step (grid sweeps, threads, Jacobi self-collision) against the
+// scalar reference written straight from the assignment.
+#include <gtest/gtest.h>
+
+#include "clothsim/cloth_metrics.h"
+#include "clothsim/step.h"
+#include "reference_step.h"
+#include "test_support.h"
+
+namespace clothsim {
+namespace {
+
+double max_difference(const ClothState& fast, const test::ReferenceState& ref) {
+  double worst = 0.0;
+  for (int i = 0; i < fast.particle_count(); ++i) worst = std::max(worst, (fast.get(i) - ref.position[i]).norm());
+  return worst;
+}
+
+class AgainstReference : public ::testing::TestWithParam<const char*> {};
+
+// One simulated second (2700 steps) of every seed scene. The library sums each
+// mass's forces in the order the flat spring list visits them and compiles
+// without FMA contraction (ISO C++ mode), so on one thread or two it rounds
+// exactly as the reference does: any difference at all is a bug.
+TEST_P(AgainstReference, OneSimulatedSecondAgrees) {
+  Scene scene = test::shipped_scene(GetParam());
+  const ClothModel model = build_cloth_model(scene.cloth);
+  ClothState fast = model.initial_state();
+  test::ReferenceState ref = test::reference_initial_state(model);
+  StepWorkspace ws(model);
+  const int steps = scene.params.frames_per_sec * scene.params.simulation_steps;
+  for (int k = 0; k < steps; ++k) {
+    step(model, scene.colliders, scene.params, fast, ws);
+    test::reference_step(model, scene.colliders, scene.params, ref);
+  }
+  EXPECT_EQ(max_difference(fast, ref), 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(SeedScenes, AgainstReference,
+                         ::testing::Values("pinned2.json", "pinned4.json", "sphere.json", "plane.json",
+                                           "selfCollision.json"));
+
+TEST(AgainstReference, DisabledSpringTypesAgreeToo) {
+  Scene scene = test::shipped_scene("pinned2.json");
+  scene.params.enable_shearing = false;
+  scene.params.enable_bending = false;
+  const ClothModel model = build_cloth_model(scene.cloth);
+  ClothState fast = model.initial_state();
+  test::ReferenceState ref = test::reference_initial_state(model);
+  StepWorkspace ws(model);
+  for (int k = 0; k < 900; ++k) {
+    step(model, scene.colliders, scene.params, fast, ws);
+    test::reference_step(model, scene.colliders, scene.params, ref);
+  }
+  EXPECT_EQ(max_difference(fast, ref), 0.0);
+}
+
+// The original updates masses in place during self-collision (mass i sees
+// masses before it already moved); the library computes every correction from
+// the same positions. The fold is chaotic, so individual masses end up
+// centimetres apart after 1 s; what must agree is the outcome: where the cloth
+// is, and that it does not pass through itself.
+TEST(AgainstReference, JacobiSelfCollisionFoldsLikeTheOriginalInPlaceOrder) {
+  Scene scene = test::shipped_scene("selfCollision.json");
+  const ClothModel model = build_cloth_model(scene.cloth);
+  test::ReferenceState jacobi = test::reference_initial_state(model);
+  test::ReferenceState in_place = jacobi;
+  const int steps = scene.params.frames_per_sec * scene.params.simulation_steps;
+  for (int k = 0; k < steps; ++k) {
+    test::reference_step(model, scene.colliders, scene.params, jacobi, test::SelfCollisionOrder::jacobi);
+    test::reference_step(model, scene.colliders, scene.params, in_place, test::SelfCollisionOrder::gauss_seidel);
+  }
+  auto to_state = [&](const test::ReferenceState& r) {
+    ClothState s = model.initial_state();
+    for (int i = 0; i < model.particle_count; ++i) s.set(i, r.position[i]);
+    return s;
+  };
+  const ClothState a = to_state(jacobi), b = to_state(in_place);
+  const double centroid_gap = (centroid(a) - centroid(b)).norm();
+  const int pairs_a = test::close_far_pairs(model, a, model.thickness);
+  const int pairs_b = test::close_far_pairs(model, b, model.thickness);
+  std::printf("jacobi vs in-place after 1 s: centroid gap %.3g m, close pairs %d vs %d\n", centroid_gap, pairs_a,
+              pairs_b);
+  EXPECT_LT(centroid_gap, model.thickness);
+  EXPECT_LT(pairs_a, 50);
+  EXPECT_LT(pairs_b, 50);
+}
+
+}  // namespace
+}  // namespace clothsim

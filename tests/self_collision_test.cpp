@@ -1,0 +1,83 @@
+#include <gtest/gtest.h>
+
+#include "clothsim/step.h"
+
+namespace clothsim {
+namespace {
+
+TEST(SelfCollisionPush, HandComputedPair) {
+  // 2 * thickness = 0.019; the masses are 0.01 apart along x: push 0.009 along +x
+  const Vec3 push = self_collision_push({0.01, 0, 0}, {0, 0, 0}, 0.0095);
+  EXPECT_NEAR(push.x(), 0.009, 1e-15);
+  EXPECT_EQ(push.y(), 0.0);
+  EXPECT_EQ(self_collision_push({0.02, 0, 0}, {0, 0, 0}, 0.0095), Vec3::Zero());  // far enough
+  EXPECT_EQ(self_collision_push({0, 0, 0}, {0, 0, 0}, 0.0095), Vec3::Zero());     // no direction
+}
+
+// A 3 x 1 cloth laid out by hand: all three masses in one hash box.
+struct ThreeMasses {
+  ThreeMasses() {
+    ClothSpec spec;
+    spec.num_width_points = 3;
+    spec.num_height_points = 1;
+    spec.width = 1.0;  // box w = 1, h = 3, t = 3: everything below is in box (0, 0, 0)
+    spec.thickness = 0.0095;
+    model = build_cloth_model(spec);
+    state = model.initial_state();
+    params.simulation_steps = 30;
+  }
+  void place(int i, const Vec3& p) { state.set(i, p); }
+  ClothModel model;
+  ClothState state;
+  SimParams params;
+};
+
+TEST(SelfCollide, AveragesThePushesAndDividesBySimulationSteps) {
+  ThreeMasses t;
+  t.place(0, {0.10, 0.5, 0.5});
+  t.place(1, {0.11, 0.5, 0.5});   // 0.01 from mass 0
+  t.place(2, {0.10, 0.5, 0.515}); // 0.015 from mass 0, 0.0180 from mass 1
+  StepWorkspace ws(t.model);
+  self_collide(t.model, t.params, t.state, ws);
+  // mass 0: pushes (-0.009, 0, 0) and (0, 0, -0.004); average / 30
+  EXPECT_NEAR(t.state.position[0][0], 0.10 - 0.009 / 2 / 30, 1e-15);
+  EXPECT_NEAR(t.state.position[2][0], 0.5 - 0.004 / 2 / 30, 1e-15);
+  // mass 1: from mass 0 (+0.009 on x), from mass 2 (0.019 - 0.018027...) along (1,0,-1.5)/|.|
+  const Vec3 d12 = Vec3(0.11, 0.5, 0.5) - Vec3(0.10, 0.5, 0.515);
+  const Vec3 push12 = d12.normalized() * (0.019 - d12.norm());
+  const Vec3 expect1 = Vec3(0.11, 0.5, 0.5) + (Vec3(0.009, 0, 0) + push12) / 2 / 30;
+  EXPECT_NEAR((t.state.get(1) - expect1).norm(), 0.0, 1e-15);
+}
+
+TEST(SelfCollide, PinnedMassesAndSwitchedOffModeDoNotMove) {
+  ThreeMasses t;
+  t.place(0, {0.10, 0.5, 0.5});
+  t.place(1, {0.11, 0.5, 0.5});
+  t.place(2, {0.9, 0.5, 0.5});
+  const ClothState before = t.state;
+  t.params.self_collision = SelfCollisionMode::off;
+  StepWorkspace ws(t.model);
+  self_collide(t.model, t.params, t.state, ws);
+  EXPECT_EQ(t.state, before);
+  t.params.self_collision = SelfCollisionMode::point;
+  t.model.pinned[0] = 1;
+  self_collide(t.model, t.params, t.state, ws);
+  EXPECT_EQ(t.state.get(0), before.get(0));
+  EXPECT_NEAR(t.state.position[0][1], 0.11 + 0.009 / 30, 1e-15);
+  EXPECT_EQ(t.state.get(2), before.get(2));  // nobody near it
+}
+
+TEST(SelfCollide, MassesInNeighbouringBoxesDoNotInteract) {
+  // The assignment's rule: only the same box counts, even when closer than 2 * thickness.
+  ThreeMasses t;
+  t.place(0, {0.999, 0.5, 0.5});
+  t.place(1, {1.001, 0.5, 0.5});  // next box along x (w = 1)
+  t.place(2, {0.5, 0.5, 0.5});
+  const ClothState before = t.state;
+  StepWorkspace ws(t.model);
+  self_collide(t.model, t.params, t.state, ws);
+  EXPECT_EQ(t.state, before);
+}
+
+}  // namespace
+}  // namespace clothsim

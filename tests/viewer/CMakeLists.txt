@@ -1,0 +1,23 @@
+# Viewer tests. The unit tests need no window; the window tests run the real
+# binary under xvfb-run with Mesa's software OpenGL and check its screenshots.
+set(VIEWER_UNIT_TESTS camera_test key_script_test mesh_buffers_test sim_session_test)
+foreach(t ${VIEWER_UNIT_TESTS})
+  add_executable(viewer_${t} ${t}.cpp)
+  target_link_libraries(viewer_${t} PRIVATE clothsim_viewer_logic clothsim_options GTest::gtest_main)
+  gtest_discover_tests(viewer_${t} TEST_PREFIX "viewer." DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "CLOTHSIM_SCENE_DIR=${CMAKE_SOURCE_DIR}/scene" LABELS viewer)
+endforeach()
+
+find_program(XVFB_RUN xvfb-run)
+add_executable(viewer_window_test window_test.cpp png_image.cpp)
+target_link_libraries(viewer_window_test PRIVATE clothsim_options GTest::gtest_main PkgConfig::STB)
+add_dependencies(viewer_window_test clothsim)
+target_compile_definitions(viewer_window_test PRIVATE
+  CLOTHSIM_BINARY="$<TARGET_FILE:clothsim>"
+  CLOTHSIM_SCENE_DIR="${CMAKE_SOURCE_DIR}/scene"
+  CLOTHSIM_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/window_test_out"
+  CLOTHSIM_XVFB_RUN="${XVFB_RUN}")
+# Each test starts its own Xvfb (xvfb-run -a); the lock keeps two from racing
+# for the same display number and llvmpipe from fighting over the two cores.
+gtest_discover_tests(viewer_window_test TEST_PREFIX "viewer." DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 60 RESOURCE_LOCK xvfb LABELS viewer)

@@ -1,0 +1,149 @@
+// The renderer's CPU-side meshes without a window: cloth vertices and normals,
+// the wireframe's per-type ranges, collider meshes.
+#include "clothsim_viewer/mesh_buffers.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+using namespace clothsim;
+
+namespace {
+ClothModel small_cloth(Orientation o = Orientation::horizontal) {
+  ClothSpec spec;
+  spec.num_width_points = 5;
+  spec.num_height_points = 4;
+  spec.width = 2.0;
+  spec.height = 1.5;
+  spec.orientation = o;
+  return build_cloth_model(spec);
+}
+}  // namespace
+
+TEST(MeshBuffers, ClothVerticesHoldPositionsAndUnitNormals) {
+  const ClothModel m = small_cloth();
+  ClothState s = m.initial_state();
+  s.set(7, s.get(7) + Vec3(0, 0.2, 0));  // a bump
+  std::vector<Vec3> normals;
+  std::vector<float> v;
+  fill_cloth_vertices(m, s, normals, v);
+  ASSERT_EQ(v.size(), std::size_t(m.particle_count) * floats_per_vertex);
+  for (int i = 0; i < m.particle_count; ++i) {
+    const float* p = &v[i * floats_per_vertex];
+    EXPECT_FLOAT_EQ(p[0], float(s.position[0][i]));
+    EXPECT_FLOAT_EQ(p[1], float(s.position[1][i]));
+    EXPECT_FLOAT_EQ(p[2], float(s.position[2][i]));
+    EXPECT_NEAR(Eigen::Vector3f(p[3], p[4], p[5]).norm(), 1.0f, 1e-5f);
+  }
+  // a corner far from the bump sees a flat horizontal cloth: normal along +-y
+  EXPECT_NEAR(std::abs(v[3 + 1]), 1.0f, 1e-6f);
+  // the bump tilts its neighbours' normals
+  EXPECT_LT(std::abs(v[6 * floats_per_vertex + 4]), 0.999f);
+}
+
+TEST(MeshBuffers, FillingAgainReusesTheBuffers) {
+  const ClothModel m = small_cloth();
+  const ClothState s = m.initial_state();
+  std::vector<Vec3> normals;
+  std::vector<float> v;
+  fill_cloth_vertices(m, s, normals, v);
+  const float* data = v.data();
+  const Vec3* ndata = normals.data();
+  fill_cloth_vertices(m, s, normals, v);
+  EXPECT_EQ(v.data(), data);
+  EXPECT_EQ(normals.data(), ndata);
+}
+
+TEST(MeshBuffers, WireframeGroupsSpringsByType) {
+  const ClothModel m = small_cloth();
+  const WireframeIndices w = build_wireframe_indices(m);
+  ASSERT_EQ(w.indices.size(), 2 * m.spring_count());
+  std::uint32_t next = 0;
+  for (int type = 0; type < spring_type_count; ++type) {
+    EXPECT_EQ(w.by_type[type].first, next);
+    EXPECT_EQ(w.by_type[type].count, 2 * m.spring_count(static_cast<SpringType>(type)));
+    next += w.by_type[type].count;
+  }
+  // every line of a type's range is a spring of that type
+  std::set<std::pair<int, int>> structural;
+  for (std::size_t s = 0; s < m.spring_count(); ++s)
+    if (m.spring_type[s] == SpringType::structural) structural.insert({m.spring_a[s], m.spring_b[s]});
+  const IndexRange r = w.by_type[0];
+  for (std::uint32_t k = r.first; k < r.first + r.count; k += 2)
+    EXPECT_TRUE(structural.count({int(w.indices[k]), int(w.indices[k + 1])}));
+}
+
+TEST(MeshBuffers, EnabledRangesFollowTheToggles) {
+  const ClothModel m = small_cloth();
+  const WireframeIndices w = build_wireframe_indices(m);
+  SimParams p;
+  EXPECT_EQ(enabled_ranges(w, p).size(), 3u);
+  p.enable_shearing = false;
+  const auto r = enabled_ranges(w, p);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_EQ(r[0], w.by_type[0]);
+  EXPECT_EQ(r[1], w.by_type[2]);
+  p.enable_structural = p.enable_bending = false;
+  EXPECT_TRUE(enabled_ranges(w, p).empty());
+}
+
+TEST(MeshBuffers, TriangleIndicesCoverTheGrid) {
+  const ClothModel m = small_cloth();
+  const auto t = build_triangle_indices(m);
+  EXPECT_EQ(t.size(), 3u * 2 * (5 - 1) * (4 - 1));
+  for (auto i : t) EXPECT_LT(i, std::uint32_t(m.particle_count));
+}
+
+TEST(MeshBuffers, SphereMeshIsOnTheUnitSphere) {
+  const MeshData s = make_sphere_mesh(8, 12);
+  ASSERT_EQ(s.vertices.size() % floats_per_vertex, 0u);
+  const std::size_t n = s.vertices.size() / floats_per_vertex;
+  EXPECT_EQ(n, 9u * 13u);
+  for (std::size_t i = 0; i < n; ++i) {
+    const float* p = &s.vertices[i * floats_per_vertex];
+    EXPECT_NEAR(Eigen::Vector3f(p[0], p[1], p[2]).norm(), 1.0f, 1e-5f);
+  }
+  EXPECT_EQ(s.triangles.size(), 8u * 12u * 6u);
+  for (auto i : s.triangles) EXPECT_LT(i, n);
+  for (auto i : s.lines) EXPECT_LT(i, n);
+  EXPECT_FALSE(s.lines.empty());
+}
+
+TEST(MeshBuffers, PlaneMeshLiesOnThePlaneAroundTheCentre) {
+  Plane plane;
+  plane.point = Vec3(0, -0.5, 0);
+  plane.normal = Vec3(0, 1, 1).normalized();
+  const Vec3 centre(0.5, 1.0, 0.5);
+  const MeshData m = make_plane_mesh(plane, centre, 2.0, 4);
+  const std::size_t n = m.vertices.size() / floats_per_vertex;
+  ASSERT_EQ(n, 25u);
+  Vec3 mean = Vec3::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    const float* p = &m.vertices[i * floats_per_vertex];
+    const Vec3 q(p[0], p[1], p[2]);
+    EXPECT_NEAR((q - plane.point).dot(plane.normal), 0.0, 1e-5);
+    EXPECT_NEAR(Vec3(p[3], p[4], p[5]).dot(plane.normal), 1.0, 1e-6);
+    mean += q / double(n);
+  }
+  const Vec3 projected = centre - plane.normal * plane.normal.dot(centre - plane.point);
+  EXPECT_TRUE(mean.isApprox(projected, 1e-5));
+  EXPECT_EQ(m.triangles.size(), 4u * 4u * 6u);
+}
+
+TEST(MeshBuffers, SphereMatrixPlacesTheUnitSphere) {
+  Sphere s;
+  s.origin = Vec3(0.5, 0.2, 0.5);
+  s.radius = 0.2;
+  const auto m = sphere_model_matrix(s);
+  EXPECT_FLOAT_EQ(m[12], 0.5f);
+  EXPECT_FLOAT_EQ(m[13], 0.2f);
+  EXPECT_FLOAT_EQ(m[14], 0.5f);
+  EXPECT_GT(m[0], 0.15f);
+  EXPECT_LE(m[0], 0.2f);  // never larger than the real sphere
+  EXPECT_EQ(m[0], m[5]);
+  EXPECT_EQ(m[5], m[10]);
+}
+
+TEST(MeshBuffers, ClothSizeIsTheLargerSide) {
+  EXPECT_DOUBLE_EQ(cloth_size(small_cloth()), 2.0);
+}

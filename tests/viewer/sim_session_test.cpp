@@ -1,0 +1,105 @@
+// The viewer's simulation session without a window: loading, keeping the
+// current scene on a failed load, restart, frame stepping and stats.
+#include "clothsim_viewer/sim_session.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "clothsim/errors.h"
+
+using namespace clothsim;
+
+namespace {
+std::filesystem::path scene(const char* name) {
+  const char* dir = std::getenv("CLOTHSIM_SCENE_DIR");
+  return std::filesystem::path(dir ? dir : "scene") / name;
+}
+std::filesystem::path write_temp(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path;
+}
+}  // namespace
+
+TEST(SimSession, LoadsAScene) {
+  SimSession s(scene("sphere.json"), std::nullopt, 1);
+  EXPECT_EQ(s.model().particle_count, 2500);
+  EXPECT_EQ(s.colliders().spheres.size(), 1u);
+  EXPECT_TRUE(s.scene_changed);
+  EXPECT_EQ(s.simulated_frames(), 0);
+}
+
+TEST(SimSession, BadSceneAtStartThrows) {
+  EXPECT_THROW(SimSession(scene("does-not-exist.json"), std::nullopt, 1), Error);
+}
+
+TEST(SimSession, AdvanceFrameRunsStepsPerFrame) {
+  SimSession s(scene("pinned2.json"), std::nullopt, 1);
+  s.params().simulation_steps = 7;
+  EXPECT_TRUE(s.advance_frame());
+  EXPECT_EQ(s.state().step_count, 7u);
+  EXPECT_EQ(s.simulated_frames(), 1);
+}
+
+TEST(SimSession, RestartRestoresTheStartPositionsAndKeepsParams) {
+  SimSession s(scene("pinned2.json"), std::nullopt, 1);
+  const ClothState start = s.state();
+  s.params().ks = 1234;
+  for (int i = 0; i < 3; ++i) s.advance_frame();
+  EXPECT_NE(state_hash(s.state()), state_hash(start));
+  s.restart();
+  EXPECT_EQ(s.state(), start);
+  EXPECT_EQ(s.simulated_frames(), 0);
+  EXPECT_EQ(s.params().ks, 1234);
+}
+
+TEST(SimSession, FailedLoadKeepsTheCurrentScene) {
+  SimSession s(scene("sphere.json"), std::nullopt, 1);
+  s.advance_frame();
+  s.scene_changed = false;
+  const ClothState before = s.state();
+  const auto bad = write_temp("clothsim_viewer_bad_scene.json", "{ \"cloth\": { \"width\": -1 } }");
+  const std::string error = s.try_load(bad);
+  EXPECT_FALSE(error.empty());
+  EXPECT_NE(error.find("clothsim_viewer_bad_scene.json"), std::string::npos) << error;
+  EXPECT_EQ(error.find('\n'), std::string::npos);
+  EXPECT_FALSE(s.scene_changed);
+  EXPECT_EQ(s.state(), before);
+  EXPECT_EQ(s.scene_path(), scene("sphere.json"));
+  EXPECT_EQ(s.colliders().spheres.size(), 1u);
+  const std::string missing = s.try_load(scene("no-such-scene.json"));
+  EXPECT_FALSE(missing.empty());
+  EXPECT_EQ(s.state(), before);
+}
+
+TEST(SimSession, SuccessfulLoadReplacesTheScene) {
+  SimSession s(scene("sphere.json"), std::nullopt, 1);
+  s.scene_changed = false;
+  EXPECT_EQ(s.try_load(scene("plane.json")), "");
+  EXPECT_TRUE(s.scene_changed);
+  EXPECT_TRUE(s.colliders().spheres.empty());
+  EXPECT_EQ(s.colliders().planes.size(), 1u);
+  EXPECT_EQ(s.state().step_count, 0u);
+}
+
+TEST(SimSession, SeedOverridesTheScene) {
+  SimSession a(scene("selfCollision.json"), 1, 1), b(scene("selfCollision.json"), 2, 1);
+  EXPECT_NE(state_hash(a.state()), state_hash(b.state()));
+}
+
+TEST(SimSession, StatsCoverAWindowOfFrames) {
+  SimSession s(scene("pinned2.json"), std::nullopt, 1);
+  for (int i = 0; i < 6; ++i) {
+    s.advance_frame();
+    s.count_displayed_frame(0.1);  // 10 displayed frames per second
+  }
+  const FrameStats& st = s.stats();
+  EXPECT_NEAR(st.fps, 10.0, 1e-9);
+  EXPECT_GT(st.sim_ms_per_frame, 0);
+  // 1/90 s simulated per 0.1 s of wall time
+  EXPECT_NEAR(st.realtime_factor, (1.0 / 90) / 0.1, 1e-9);
+  EXPECT_GT(st.stage_ms_per_frame.forces, 0);
+  EXPECT_GE(st.stage_ms_per_frame.total(), 0.0);
+}

@@ -1,0 +1,233 @@
+// The viewer in a real window: each test runs the clothsim binary under
+// xvfb-run with Mesa's software OpenGL, drives it with --keys, and checks the
+// screenshots it writes and the state lines it prints.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "png_image.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct StateLine {
+  long frame = -1, simulated_frames = -1;
+  unsigned long long steps = 0;
+  bool paused = false;
+  std::string hash;
+};
+
+struct ViewerRun {
+  int rc = -1;
+  std::string out, err;
+  fs::path dir;
+  std::vector<fs::path> screenshots;  // in the order saved
+  std::vector<StateLine> states;
+};
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string scene(const std::string& name) { return std::string(CLOTHSIM_SCENE_DIR) + "/" + name + ".json"; }
+
+// Runs clothsim with `args` in a fresh directory named after the test.
+ViewerRun run_clothsim(const std::string& args, bool with_display = true) {
+  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = std::string(info->test_suite_name()) + "." + info->name();
+  for (char& c : name)
+    if (c == '/') c = '_';
+  ViewerRun r;
+  r.dir = fs::path(CLOTHSIM_TEST_OUT_DIR) / name;
+  fs::remove_all(r.dir);
+  fs::create_directories(r.dir);
+  std::string cmd = "cd '" + r.dir.string() + "' && ";
+  if (with_display) {
+    cmd += "LIBGL_ALWAYS_SOFTWARE=1 '" + std::string(CLOTHSIM_XVFB_RUN) + "' -a -s '-screen 0 1280x1024x24' ";
+  } else {
+    cmd += "env -u DISPLAY -u WAYLAND_DISPLAY ";
+  }
+  cmd += "'" + std::string(CLOTHSIM_BINARY) + "' " + args + " > stdout.txt 2> stderr.txt";
+  const int status = std::system(cmd.c_str());
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_file(r.dir / "stdout.txt");
+  r.err = read_file(r.dir / "stderr.txt");
+  const std::regex shot("clothsim: screenshot saved to (.*)");
+  const std::regex state(
+      "state: frame=(\\d+) simulated_frames=(\\d+) steps=(\\d+) time=\\S+ paused=(\\d) hash=([0-9a-f]+)");
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);) {
+    std::smatch m;
+    if (std::regex_match(line, m, shot)) {
+      const fs::path p(m[1].str());
+      r.screenshots.push_back(p.is_absolute() ? p : r.dir / p);
+    } else if (std::regex_match(line, m, state)) {
+      r.states.push_back({std::stol(m[1]), std::stol(m[2]), std::stoull(m[3]), m[4] == "1", m[5]});
+    }
+  }
+  return r;
+}
+
+bool have_xvfb() { return std::string(CLOTHSIM_XVFB_RUN).find("NOTFOUND") == std::string::npos; }
+
+#define REQUIRE_XVFB() \
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)"
+
+std::string describe(const ViewerRun& r) { return "stdout:\n" + r.out + "\nstderr:\n" + r.err; }
+
+// --- every scene in every mode --------------------------------------------------------
+
+struct SceneMode {
+  std::string scene, mode;
+};
+
+class SceneModeTest : public testing::TestWithParam<SceneMode> {};
+
+TEST_P(SceneModeTest, OpensRunsAndSavesARealImage) {
+  REQUIRE_XVFB();
+  const auto& [scene_name, mode] = GetParam();
+  const std::string key = mode == "wireframe" ? "1" : mode == "normals" ? "2" : "3";
+  const ViewerRun r = run_clothsim("-f '" + scene(scene_name) + "' --frames 12 --screenshot shot.png --keys '0:H,0:" + key +
+                             ",11:STATE'");
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  // the frames ran: 11 simulated before the press at frame 11
+  ASSERT_EQ(r.states.size(), 1u) << describe(r);
+  EXPECT_EQ(r.states[0].frame, 11);
+  EXPECT_EQ(r.states[0].simulated_frames, 11);
+  ASSERT_TRUE(fs::exists(r.dir / "shot.png")) << describe(r);
+  const PngImage img = PngImage::load(r.dir / "shot.png");
+  EXPECT_EQ(img.width, 1024);
+  EXPECT_EQ(img.height, 800);
+
+  // not blank: a good part of the image is not the background
+  const auto bg = img.dominant_color();
+  EXPECT_GT(fraction_unlike(img, bg, 12), 0.02) << "almost everything is the background colour";
+  EXPECT_GT(distinct_colors(img), 20u);
+  if (mode == "shaded") {
+    // the cloth's terracotta (red well above green and blue) covers part of the view
+    EXPECT_GT(fraction_dominated_by(img, 0, 40), 0.02) << "cloth colour missing";
+  } else if (mode == "wireframe") {
+    // lines, not a surface: most of the image stays background, springs of all three colours show
+    EXPECT_LT(fraction_unlike(img, bg, 12), 0.6);
+    EXPECT_GT(fraction_dominated_by(img, 2, 40), 0.001) << "no shearing (blue) lines";
+  } else {
+    // normals colour the surface with many hues and no terracotta constant colour
+    EXPECT_GT(distinct_colors(img), 200u);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllScenes, SceneModeTest,
+    testing::ValuesIn([] {
+      std::vector<SceneMode> v;
+      for (const char* s : {"pinned2", "pinned4", "plane", "sphere", "selfCollision"})
+        for (const char* m : {"wireframe", "normals", "shaded"}) v.push_back({s, m});
+      return v;
+    }()),
+    [](const testing::TestParamInfo<SceneMode>& p) { return p.param.scene + "_" + p.param.mode; });
+
+// --- behaviour driven by scripted keys -------------------------------------------------
+
+TEST(ViewerWindow, WireframeChangesWhenASpringTypeIsSwitchedOff) {
+  REQUIRE_XVFB();
+  // paused so only the toggles change the picture; SHEARING off, on again, then BENDING off
+  const ViewerRun r = run_clothsim("-f '" + scene("pinned2") + "' --frames 6 --keys '0:H,0:1,0:P,0:S,1:SHEARING,1:S," +
+                             "2:SHEARING,2:S,3:BENDING,3:S'");
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  ASSERT_EQ(r.screenshots.size(), 4u) << describe(r);
+  const PngImage all = PngImage::load(r.screenshots[0]), no_shear = PngImage::load(r.screenshots[1]),
+                 again = PngImage::load(r.screenshots[2]), no_bend = PngImage::load(r.screenshots[3]);
+  EXPECT_GT(fraction_different(all, no_shear, 20), 0.005);
+  EXPECT_LT(fraction_dominated_by(no_shear, 2, 40), 0.2 * fraction_dominated_by(all, 2, 40))
+      << "shearing springs (blue) still drawn";
+  EXPECT_EQ(fraction_different(all, again, 0), 0.0) << "switching shearing back on should restore the image";
+  EXPECT_GT(fraction_different(all, no_bend, 20), 0.001);
+}
+
+TEST(ViewerWindow, PauseThenNAdvancesExactlyOneFrame) {
+  REQUIRE_XVFB();
+  const ViewerRun r = run_clothsim("-f '" + scene("pinned2") + "' --frames 9 --keys '0:H,3:P,4:STATE,4:S,5:N," +
+                             "6:STATE,6:S,8:STATE,8:S'");
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  ASSERT_EQ(r.states.size(), 3u) << describe(r);
+  ASSERT_EQ(r.screenshots.size(), 3u) << describe(r);
+  const StateLine &before = r.states[0], &after = r.states[1], &later = r.states[2];
+  EXPECT_TRUE(before.paused);
+  EXPECT_EQ(before.simulated_frames, 3);
+  EXPECT_EQ(after.simulated_frames, 4);
+  EXPECT_EQ(later.simulated_frames, 4);
+  // one frame is steps/frame steps: a third of the three frames before
+  EXPECT_EQ(3 * (after.steps - before.steps), before.steps);
+  EXPECT_NE(before.hash, after.hash);
+  EXPECT_EQ(after.hash, later.hash);
+  const PngImage a = PngImage::load(r.screenshots[0]), b = PngImage::load(r.screenshots[1]),
+                 c = PngImage::load(r.screenshots[2]);
+  EXPECT_GT(fraction_different(a, b, 0), 0.0) << "N did not move the cloth on screen";
+  EXPECT_EQ(fraction_different(b, c, 0), 0.0) << "the cloth moved while paused";
+}
+
+TEST(ViewerWindow, RestartRestoresTheStartPositions) {
+  REQUIRE_XVFB();
+  const ViewerRun r = run_clothsim("-f '" + scene("sphere") + "' --frames 8 --keys '0:H,0:P,0:STATE,0:S,1:P," +
+                             "5:P,5:STATE,6:R,6:STATE,6:S'");
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  ASSERT_EQ(r.states.size(), 3u) << describe(r);
+  ASSERT_EQ(r.screenshots.size(), 2u) << describe(r);
+  EXPECT_EQ(r.states[0].steps, 0u);
+  EXPECT_EQ(r.states[1].simulated_frames, 4);
+  EXPECT_NE(r.states[1].hash, r.states[0].hash);
+  EXPECT_EQ(r.states[2].steps, 0u);
+  EXPECT_EQ(r.states[2].hash, r.states[0].hash) << "R did not restore the start positions";
+  EXPECT_EQ(fraction_different(PngImage::load(r.screenshots[0]), PngImage::load(r.screenshots[1]), 0), 0.0);
+}
+
+TEST(ViewerWindow, RecordSavesEveryFrame) {
+  REQUIRE_XVFB();
+  const ViewerRun r = run_clothsim("-f '" + scene("plane") + "' --frames 3 --record rec");
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  for (const char* f : {"frame_000000.png", "frame_000001.png", "frame_000002.png"})
+    EXPECT_TRUE(fs::exists(r.dir / "rec" / f)) << f;
+  EXPECT_FALSE(fs::exists(r.dir / "rec" / "frame_000003.png"));
+}
+
+TEST(ViewerWindow, PanelIsDrawnUnlessHidden) {
+  REQUIRE_XVFB();
+  const ViewerRun r = run_clothsim("-f '" + scene("pinned2") + "' --frames 2 --keys '0:P,0:S,1:H,1:S'");
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  ASSERT_EQ(r.screenshots.size(), 2u) << describe(r);
+  const PngImage with = PngImage::load(r.screenshots[0]), without = PngImage::load(r.screenshots[1]);
+  EXPECT_GT(fraction_different(with, without, 10), 0.02) << "no settings panel in the window";
+}
+
+// --- errors that need no display ---------------------------------------------------------
+
+TEST(ViewerWindow, NoDisplayIsOneLineThatPointsToHeadless) {
+  const ViewerRun r = run_clothsim("-f '" + scene("pinned2") + "' --frames 1", /*with_display=*/false);
+  EXPECT_EQ(r.rc, 2) << describe(r);
+  EXPECT_NE(r.err.find("--headless"), std::string::npos) << describe(r);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << describe(r);
+}
+
+TEST(ViewerWindow, BadKeyScriptExitsWith2) {
+  const ViewerRun r = run_clothsim("-f '" + scene("pinned2") + "' --frames 1 --keys '3:Q'", false);
+  EXPECT_EQ(r.rc, 2) << describe(r);
+  EXPECT_NE(r.err.find("unknown key"), std::string::npos) << describe(r);
+}
+
+TEST(ViewerWindow, BadSceneExitsWith2BeforeOpeningAWindow) {
+  const ViewerRun r = run_clothsim("-f '" + scene("no-such-scene") + "' --frames 1", false);
+  EXPECT_EQ(r.rc, 2) << describe(r);
+  EXPECT_NE(r.err.find("no-such-scene"), std::string::npos) << describe(r);
+}
+
+}  // namespace

@@ -1,0 +1,28 @@
+#pragma once
+// The interactive viewer: a GLFW window with an OpenGL 3.3 renderer and an
+// ImGui settings panel over the core library. See docs/viewer.md.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace clothsim {
+
+struct ViewerOptions {
+  std::filesystem::path scene_path;  // scene opened first
+  std::filesystem::path data_dir;    // holds scene/ (the picker) and shaders/
+  std::optional<long> frames;        // run this many frames, then exit 0
+  std::optional<std::uint64_t> seed; // overrides the scene's seed
+  std::string screenshot_path;       // PNG saved after the last frame (needs frames)
+  std::string keys;                  // scripted key presses "FRAME:KEY,..." (key_script.h)
+  std::string record_dir;            // every frame saved as PNG into this directory
+  int threads = 0;                   // stepper threads; 0 = all cores
+};
+
+// Opens the window and runs until ESC, closing the window, or `frames`.
+// Returns the process exit code: 0 on success, 2 when no window can be opened
+// (no display) or an option is invalid. Throws clothsim::Error on a scene that
+// fails to load at start.
+int run_viewer(const ViewerOptions& options);
+
+}  // namespace clothsim

@@ -1,0 +1,32 @@
+#pragma once
+// What a key press (typed or scripted) asks the viewer to do.
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+namespace clothsim {
+
+enum class ViewerAction : std::uint8_t {
+  toggle_pause,           // P
+  step_one_frame,         // N (only while paused)
+  restart,                // R
+  quit,                   // ESC
+  reset_camera,           // SPACE
+  screenshot,             // S: PNG named by time, in the current directory
+  mode_wireframe,         // 1
+  mode_normals,           // 2
+  mode_shaded,            // 3
+  toggle_panel,           // H: hide or show the settings panel (clean screenshots)
+  toggle_structural,      // script only: STRUCTURAL
+  toggle_shearing,        // script only: SHEARING
+  toggle_bending,         // script only: BENDING
+  toggle_self_collision,  // script only: SELFCOLLISION
+  print_state,            // script only: STATE prints one line about the cloth to stdout
+};
+
+// The script name of an action ("P", "ESC", "STRUCTURAL", ...).
+std::string_view action_name(ViewerAction action);
+// The action named `name` (case-insensitive; also "ESCAPE", "SPACE"), if any.
+std::optional<ViewerAction> action_from_name(std::string_view name);
+
+}  // namespace clothsim

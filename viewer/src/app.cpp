@@ -1,0 +1,259 @@
+#include "app.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <cinttypes>
+#include <cstdio>
+#include <iostream>
+
+#include "clothsim/cloth_metrics.h"
+#include "clothsim/errors.h"
+#include "clothsim_viewer/mesh_buffers.h"
+#include "screenshot.h"
+
+namespace clothsim {
+namespace {
+
+App* app_of(GLFWwindow* w) { return static_cast<App*>(glfwGetWindowUserPointer(w)); }
+
+void key_callback(GLFWwindow* w, int key, int, int action, int mods) { app_of(w)->on_key(key, action, mods); }
+void mouse_button_callback(GLFWwindow* w, int button, int action, int mods) {
+  app_of(w)->on_mouse_button(button, action, mods);
+}
+void cursor_callback(GLFWwindow* w, double x, double y) { app_of(w)->on_cursor(x, y); }
+void scroll_callback(GLFWwindow* w, double, double dy) { app_of(w)->on_scroll(dy); }
+void drop_callback(GLFWwindow* w, int count, const char** paths) {
+  if (count > 0) app_of(w)->on_drop(paths[0]);  // one scene at a time: the first file
+}
+
+}  // namespace
+
+App::App(const ViewerOptions& options, std::vector<ScriptedKey> script, SimSession& session, Window& window)
+    : options_(options), script_(std::move(script)), session_(session), window_(window),
+      panel_(options.data_dir / "scene") {
+  renderer_.emplace(options.data_dir / "shaders");
+  GLFWwindow* w = window_.handle();
+  glfwSetWindowUserPointer(w, this);
+  // ours first: ImGui's backend chains to them when it installs its own
+  glfwSetKeyCallback(w, key_callback);
+  glfwSetMouseButtonCallback(w, mouse_button_callback);
+  glfwSetCursorPosCallback(w, cursor_callback);
+  glfwSetScrollCallback(w, scroll_callback);
+  glfwSetDropCallback(w, drop_callback);
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini in the user's directory
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(w, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+}
+
+App::~App() {
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  renderer_.reset();  // GL objects go while the context is alive
+}
+
+void App::on_key(int key, int action, int) {
+  if (action == GLFW_RELEASE || ImGui::GetIO().WantCaptureKeyboard) return;
+  const bool repeat = action == GLFW_REPEAT;
+  switch (key) {
+    case GLFW_KEY_P: if (!repeat) pending_.push_back(ViewerAction::toggle_pause); break;
+    case GLFW_KEY_N: pending_.push_back(ViewerAction::step_one_frame); break;  // hold N to keep stepping
+    case GLFW_KEY_R: if (!repeat) pending_.push_back(ViewerAction::restart); break;
+    case GLFW_KEY_ESCAPE: pending_.push_back(ViewerAction::quit); break;
+    case GLFW_KEY_SPACE: pending_.push_back(ViewerAction::reset_camera); break;
+    case GLFW_KEY_S: if (!repeat) pending_.push_back(ViewerAction::screenshot); break;
+    case GLFW_KEY_1: pending_.push_back(ViewerAction::mode_wireframe); break;
+    case GLFW_KEY_2: pending_.push_back(ViewerAction::mode_normals); break;
+    case GLFW_KEY_3: pending_.push_back(ViewerAction::mode_shaded); break;
+    case GLFW_KEY_H: if (!repeat) pending_.push_back(ViewerAction::toggle_panel); break;
+    default: break;
+  }
+}
+
+void App::on_mouse_button(int button, int action, int mods) {
+  if (action == GLFW_RELEASE) {
+    drag_ = Drag::none;
+    return;
+  }
+  // the panel keeps the mouse while it is over it
+  if (ImGui::GetIO().WantCaptureMouse) return;
+  glfwGetCursorPos(window_.handle(), &cursor_x_, &cursor_y_);
+  if (button == GLFW_MOUSE_BUTTON_LEFT)
+    drag_ = (mods & GLFW_MOD_CONTROL) ? Drag::pan : Drag::rotate;
+  else if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE)
+    drag_ = Drag::pan;
+}
+
+void App::on_cursor(double x, double y) {
+  const double dx = x - cursor_x_, dy = y - cursor_y_;
+  cursor_x_ = x;
+  cursor_y_ = y;
+  if (drag_ == Drag::none) return;
+  int width = 0, height = 0;
+  glfwGetWindowSize(window_.handle(), &width, &height);
+  if (drag_ == Drag::rotate)
+    camera_.rotate_by_pixels(dx, dy, width, height);
+  else
+    camera_.pan_by_pixels(dx, dy, height);
+}
+
+void App::on_scroll(double dy) {
+  if (!ImGui::GetIO().WantCaptureMouse) camera_.zoom(dy);
+}
+
+void App::on_drop(const std::filesystem::path& path) { pending_load_ = path; }
+
+void App::handle(ViewerAction action) {
+  SimParams& params = session_.params();
+  switch (action) {
+    case ViewerAction::toggle_pause: paused_ = !paused_; break;
+    case ViewerAction::step_one_frame: if (paused_) step_requested_ = true; break;
+    case ViewerAction::restart:
+      session_.restart();
+      reported_instability_ = false;
+      break;
+    case ViewerAction::quit: window_.request_close(); break;
+    case ViewerAction::reset_camera: camera_.reset(); break;
+    case ViewerAction::screenshot: ++screenshots_requested_; break;
+    case ViewerAction::mode_wireframe: appearance_.mode = ShadingMode::wireframe; break;
+    case ViewerAction::mode_normals: appearance_.mode = ShadingMode::normals; break;
+    case ViewerAction::mode_shaded: appearance_.mode = ShadingMode::shaded; break;
+    case ViewerAction::toggle_panel: show_panel_ = !show_panel_; break;
+    case ViewerAction::toggle_structural: params.enable_structural = !params.enable_structural; break;
+    case ViewerAction::toggle_shearing: params.enable_shearing = !params.enable_shearing; break;
+    case ViewerAction::toggle_bending: params.enable_bending = !params.enable_bending; break;
+    case ViewerAction::toggle_self_collision:
+      params.self_collision =
+          params.self_collision == SelfCollisionMode::off ? SelfCollisionMode::point : SelfCollisionMode::off;
+      break;
+    case ViewerAction::print_state: print_state(); break;
+  }
+}
+
+void App::print_state() const {
+  // one line a script can parse: the displayed frame, what was simulated, and a hash of the positions
+  const ClothState& s = session_.state();
+  std::printf("state: frame=%ld simulated_frames=%ld steps=%" PRIu64 " time=%.9f paused=%d hash=%016" PRIx64
+              "\n",
+              frame_, session_.simulated_frames(), s.step_count, s.time, paused_ ? 1 : 0, state_hash(s));
+  std::fflush(stdout);
+}
+
+void App::load(const std::filesystem::path& path) {
+  // a scene that fails keeps the current one; the panel shows why
+  const std::string error = session_.try_load(path);
+  if (error.empty()) {
+    panel_.set_error("");
+    reported_instability_ = false;
+    std::printf("clothsim: opened %s\n", path.string().c_str());
+    std::fflush(stdout);
+  } else {
+    panel_.set_error(error);
+    std::fprintf(stderr, "clothsim: %s\n", error.c_str());
+  }
+}
+
+bool App::save(const std::filesystem::path& path, bool announce) {
+  int width = 0, height = 0;
+  window_.framebuffer_size(width, height);
+  try {
+    save_screenshot(path, width, height);
+  } catch (const Error& e) {
+    std::fprintf(stderr, "clothsim: %s\n", e.what());
+    return false;
+  }
+  if (announce) {
+    std::printf("clothsim: screenshot saved to %s\n", path.string().c_str());
+    std::fflush(stdout);
+  }
+  return true;
+}
+
+void App::draw_frame() {
+  int width = 0, height = 0;
+  window_.framebuffer_size(width, height);
+  renderer_->update_cloth(session_.model(), session_.state());
+  renderer_->draw(camera_, session_.params(), appearance_, width, height);
+
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  const PanelRequests requests = show_panel_ ? panel_.draw(session_, appearance_, paused_) : PanelRequests{};
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+  // panel buttons act from the next frame on, like keys
+  if (requests.toggle_pause) pending_.push_back(ViewerAction::toggle_pause);
+  if (requests.step_one_frame) pending_.push_back(ViewerAction::step_one_frame);
+  if (requests.restart) pending_.push_back(ViewerAction::restart);
+  if (requests.load) pending_load_ = requests.load;
+}
+
+int App::run() {
+  const bool scripted = options_.frames.has_value();
+  // --frames 0 still shows (and can save) one frame, without simulating it
+  const long total = scripted ? std::max(*options_.frames, 1L) : -1;
+  const bool simulate_any = !scripted || *options_.frames > 0;
+  if (!options_.record_dir.empty()) std::filesystem::create_directories(options_.record_dir);
+  int exit_code = 0;
+  auto last = std::chrono::steady_clock::now();
+
+  for (frame_ = 0; !window_.should_close() && (!scripted || frame_ < total); ++frame_) {
+    // input: typed keys and drops, then this frame's scripted presses
+    glfwPollEvents();
+    for (ViewerAction a : script_.take(frame_)) pending_.push_back(a);
+    while (!pending_.empty()) {
+      const ViewerAction a = pending_.front();
+      pending_.pop_front();
+      handle(a);
+    }
+    if (window_.should_close()) break;
+    if (pending_load_) {
+      load(*pending_load_);
+      pending_load_.reset();
+    }
+    if (session_.scene_changed) {
+      renderer_->set_scene(session_.model(), session_.colliders(), session_.state());
+      camera_.frame(centroid(session_.state()), cloth_size(session_.model()));
+      session_.scene_changed = false;
+    }
+
+    // simulation: steps/frame steps per displayed frame, unless paused (N steps one frame)
+    if (simulate_any && (!paused_ || step_requested_)) {
+      if (!session_.advance_frame() && !reported_instability_) {
+        const Instability& u = session_.instability();
+        std::fprintf(stderr, "clothsim: the simulation became unstable at step %" PRIu64 ": %s (press R)\n",
+                     u.step, u.reason.c_str());
+        reported_instability_ = true;
+      }
+    }
+    step_requested_ = false;
+
+    draw_frame();
+    for (; screenshots_requested_ > 0; --screenshots_requested_) save(timestamped_screenshot_path("."), true);
+    if (!options_.record_dir.empty()) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%06ld.png", frame_);
+      if (!save(std::filesystem::path(options_.record_dir) / name, false)) exit_code = 2;
+    }
+    if (scripted && frame_ + 1 == total && !options_.screenshot_path.empty())
+      if (!save(options_.screenshot_path, true)) exit_code = 2;
+    glfwSwapBuffers(window_.handle());
+
+    const auto now = std::chrono::steady_clock::now();
+    session_.count_displayed_frame(std::chrono::duration<double>(now - last).count());
+    last = now;
+  }
+  if (script_.remaining() > 0)
+    std::fprintf(stderr, "clothsim: %zu --keys presses were after the last frame and not used\n",
+                 script_.remaining());
+  return exit_code;
+}
+
+}  // namespace clothsim

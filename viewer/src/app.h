@@ -1,0 +1,69 @@
+#pragma once
+// The viewer's main loop: input (typed and scripted), simulation, drawing,
+// panel and screenshots, one displayed frame per iteration.
+#include <chrono>
+#include <deque>
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "clothsim_viewer/appearance.h"
+#include "clothsim_viewer/camera.h"
+#include "clothsim_viewer/key_script.h"
+#include "clothsim_viewer/sim_session.h"
+#include "clothsim_viewer/viewer.h"
+#include "panel.h"
+#include "renderer.h"
+#include "window.h"
+
+namespace clothsim {
+
+class App {
+ public:
+  App(const ViewerOptions& options, std::vector<ScriptedKey> script, SimSession& session, Window& window);
+  ~App();
+  App(const App&) = delete;
+  App& operator=(const App&) = delete;
+
+  // Runs until ESC, the window closes, or options.frames frames were shown.
+  // Returns the exit code.
+  int run();
+
+  // input from GLFW (the callbacks forward here)
+  void on_key(int key, int action, int mods);
+  void on_mouse_button(int button, int action, int mods);
+  void on_cursor(double x, double y);
+  void on_scroll(double dy);
+  void on_drop(const std::filesystem::path& path);
+
+ private:
+  void handle(ViewerAction action);
+  void load(const std::filesystem::path& path);
+  void print_state() const;
+  void draw_frame();
+  bool save(const std::filesystem::path& path, bool announce);
+
+  const ViewerOptions& options_;
+  KeyScript script_;
+  SimSession& session_;
+  Window& window_;
+  std::optional<Renderer> renderer_;
+  Panel panel_;
+  OrbitCamera camera_;
+  Appearance appearance_;
+
+  std::deque<ViewerAction> pending_;  // typed keys, panel buttons, script presses
+  std::optional<std::filesystem::path> pending_load_;
+  bool paused_ = false;
+  bool show_panel_ = true;
+  bool step_requested_ = false;
+  int screenshots_requested_ = 0;
+  bool reported_instability_ = false;
+  long frame_ = 0;  // displayed frames so far
+
+  enum class Drag { none, rotate, pan };
+  Drag drag_ = Drag::none;
+  double cursor_x_ = 0, cursor_y_ = 0;
+};
+
+}  // namespace clothsim

@@ -1,0 +1,103 @@
+#include "clothsim_viewer/camera.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace clothsim {
+namespace {
+constexpr double pi = 3.14159265358979323846;
+}
+
+void OrbitCamera::frame(const Vec3& centroid, double cloth_size) {
+  // the original: canonical distance 0.9 size, zoom 1/10 .. 20x canonical; it starts at twice
+  // the canonical distance, we start a little farther so the cloth stays in view as it falls
+  const double size = cloth_size > 0 && std::isfinite(cloth_size) ? cloth_size : 1.0;
+  const double canonical = 0.9 * size;
+  limits_.min_distance = canonical / 10.0;
+  limits_.max_distance = canonical * 20.0;
+  home_target_ = Vec3(centroid.x(), centroid.y() / 2, centroid.z());
+  home_distance_ = 2.5 * canonical;
+  reset();
+}
+
+void OrbitCamera::reset() {
+  target_ = home_target_;
+  distance_ = home_distance_;
+  azimuth_ = start_azimuth;
+  elevation_ = start_elevation;
+}
+
+void OrbitCamera::set_limits(const CameraLimits& limits) {
+  limits_ = limits;
+  distance_ = std::clamp(distance_, limits_.min_distance, limits_.max_distance);
+}
+
+void OrbitCamera::rotate(double d_azimuth, double d_elevation) {
+  azimuth_ = std::remainder(azimuth_ + d_azimuth, 2 * pi);  // (-pi, pi]
+  if (azimuth_ <= -pi) azimuth_ += 2 * pi;
+  const double limit = pi / 2 - CameraLimits::pole_margin;
+  elevation_ = std::clamp(elevation_ + d_elevation, -limit, limit);
+}
+
+void OrbitCamera::pan(double right_m, double up_m) { target_ += right() * right_m + up() * up_m; }
+
+void OrbitCamera::zoom(double steps) {
+  distance_ = std::clamp(distance_ * std::pow(0.9, steps), limits_.min_distance, limits_.max_distance);
+}
+
+void OrbitCamera::rotate_by_pixels(double dx, double dy, int window_width, int window_height) {
+  // dragging right swings the eye to the left around the target (the scene turns with the mouse)
+  rotate(-dx * pi / std::max(window_width, 1), dy * pi / std::max(window_height, 1));
+}
+
+void OrbitCamera::pan_by_pixels(double dx, double dy, int window_height) {
+  // metres per pixel at the target's depth: the view height there is 2 d tan(fov / 2)
+  const double metres_per_pixel = 2.0 * distance_ * std::tan(vertical_fov / 2) / std::max(window_height, 1);
+  pan(-dx * metres_per_pixel, dy * metres_per_pixel);
+}
+
+Vec3 OrbitCamera::position() const {
+  // spherical coordinates around the target; azimuth 0 looks along -z
+  const double c = std::cos(elevation_);
+  const Vec3 offset(c * std::sin(azimuth_), std::sin(elevation_), c * std::cos(azimuth_));
+  return target_ + distance_ * offset;
+}
+
+Vec3 OrbitCamera::forward() const { return (target_ - position()).normalized(); }
+
+Vec3 OrbitCamera::right() const {
+  // horizontal, since the elevation never reaches the poles
+  return Vec3(std::cos(azimuth_), 0.0, -std::sin(azimuth_));
+}
+
+Vec3 OrbitCamera::up() const { return right().cross(forward()).normalized(); }
+
+Mat4 OrbitCamera::view_matrix() const {
+  // the usual look-at: rows are right, up, -forward; then the eye to the origin
+  const Vec3 f = forward(), r = right(), u = up(), eye = position();
+  Mat4 m = Mat4::Identity();
+  m.block<1, 3>(0, 0) = r.transpose();
+  m.block<1, 3>(1, 0) = u.transpose();
+  m.block<1, 3>(2, 0) = -f.transpose();
+  m(0, 3) = -r.dot(eye);
+  m(1, 3) = -u.dot(eye);
+  m(2, 3) = f.dot(eye);
+  return m;
+}
+
+Mat4 OrbitCamera::projection_matrix(double aspect) const {
+  // gluPerspective; near and far follow the distance so depth precision stays useful
+  const double near_plane = std::max(distance_ * 0.01, 1e-4);
+  const double far_plane = distance_ * 100.0 + 100.0;
+  const double f = 1.0 / std::tan(vertical_fov / 2);
+  const double a = aspect > 0 ? aspect : 1.0;
+  Mat4 m = Mat4::Zero();
+  m(0, 0) = f / a;
+  m(1, 1) = f;
+  m(2, 2) = (far_plane + near_plane) / (near_plane - far_plane);
+  m(2, 3) = 2 * far_plane * near_plane / (near_plane - far_plane);
+  m(3, 2) = -1;
+  return m;
+}
+
+}  // namespace clothsim

@@ -1,0 +1,162 @@
+#include "panel.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <system_error>
+
+#include "clothsim/errors.h"
+
+namespace clothsim {
+
+std::vector<std::filesystem::path> list_scene_files(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> out;
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".json") out.push_back(it->path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+PanelRequests Panel::draw(SimSession& session, Appearance& appearance, bool paused) {
+  PanelRequests out;
+  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  if (!ImGui::Begin("Settings", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::End();
+    return out;
+  }
+  ImGui::PushItemWidth(150);
+
+  draw_scene_picker(session, out);
+
+  if (ImGui::Button(paused ? "Resume (P)" : "Pause (P)")) out.toggle_pause = true;
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!paused);
+  if (ImGui::Button("Step (N)")) out.step_one_frame = true;
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Restart (R)")) out.restart = true;
+
+  draw_parameters(session);
+
+  // appearance
+  ImGui::Separator();
+  ImGui::TextUnformatted("Appearance");
+  int mode = static_cast<int>(appearance.mode);
+  ImGui::RadioButton("Wireframe (1)", &mode, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("Normals (2)", &mode, 1);
+  ImGui::SameLine();
+  ImGui::RadioButton("Shaded (3)", &mode, 2);
+  appearance.mode = static_cast<ShadingMode>(mode);
+  ImGui::ColorEdit3("Cloth colour", appearance.cloth_color.data());
+
+  draw_stats(session, paused);
+  ImGui::PopItemWidth();
+  ImGui::End();
+  return out;
+}
+
+void Panel::draw_scene_picker(const SimSession& session, PanelRequests& out) {
+  const std::string current = session.scene_path().filename().string();
+  if (ImGui::BeginCombo("Scene", current.c_str())) {
+    // listed afresh each time it opens, so new files show up
+    scenes_ = list_scene_files(scene_dir_);
+    for (const auto& path : scenes_) {
+      const bool selected = path.filename() == session.scene_path().filename();
+      if (ImGui::Selectable(path.filename().string().c_str(), selected)) out.load = path;
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::TextDisabled("or drop a scene .json onto the window; H hides this panel");
+  if (!error_.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextUnformatted(("Could not load: " + error_).c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::PopStyleColor();
+    if (ImGui::SmallButton("Dismiss")) error_.clear();
+  }
+}
+
+void Panel::draw_parameters(SimSession& session) {
+  SimParams edited = session.params();
+  bool changed = false;
+
+  ImGui::Separator();
+  ImGui::TextUnformatted("Spring types");
+  changed |= ImGui::Checkbox("Structural", &edited.enable_structural);
+  ImGui::SameLine();
+  changed |= ImGui::Checkbox("Shearing", &edited.enable_shearing);
+  ImGui::SameLine();
+  changed |= ImGui::Checkbox("Bending", &edited.enable_bending);
+
+  ImGui::Separator();
+  ImGui::TextUnformatted("Parameters");
+  // the original shows density in g/cm^2: 1 kg/m^2 = 0.1 g/cm^2
+  double density_g_cm2 = edited.density / 10.0;
+  if (ImGui::InputDouble("Density (g/cm^2)", &density_g_cm2, 0.5, 5.0, "%.3f")) {
+    edited.density = density_g_cm2 * 10.0;
+    changed = true;
+  }
+  changed |= ImGui::InputDouble("ks (N/m)", &edited.ks, 100.0, 1000.0, "%.1f");
+  changed |= ImGui::InputInt("Frames/s", &edited.frames_per_sec);
+  changed |= ImGui::InputInt("Steps/frame", &edited.simulation_steps);
+  const double damping_min = 0.0, damping_max = 1.0;
+  changed |= ImGui::SliderScalar("Damping (%)", ImGuiDataType_Double, &edited.damping, &damping_min,
+                                 &damping_max, "%.3f");
+  double gravity[3] = {edited.gravity.x(), edited.gravity.y(), edited.gravity.z()};
+  if (ImGui::InputScalarN("Gravity (m/s^2)", ImGuiDataType_Double, gravity, 3, nullptr, nullptr, "%.2f")) {
+    edited.gravity = Vec3(gravity[0], gravity[1], gravity[2]);
+    changed = true;
+  }
+  bool self_collision = edited.self_collision != SelfCollisionMode::off;
+  if (ImGui::Checkbox("Self-collision", &self_collision)) {
+    edited.self_collision = self_collision ? SelfCollisionMode::point : SelfCollisionMode::off;
+    changed = true;
+  }
+
+  if (changed) {
+    // an invalid value is refused and the last valid parameters stay
+    try {
+      edited.validate();
+      session.params() = edited;
+      param_error_.clear();
+    } catch (const Error& e) {
+      param_error_ = e.what();
+    }
+  }
+  if (!param_error_.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextUnformatted(("Refused: " + param_error_).c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::PopStyleColor();
+  }
+}
+
+void Panel::draw_stats(const SimSession& session, bool paused) {
+  const FrameStats& s = session.stats();
+  const ClothModel& m = session.model();
+  ImGui::Separator();
+  ImGui::Text("%.1f fps, sim %.2f ms/frame, realtime x%.2f%s", s.fps, s.sim_ms_per_frame,
+              s.realtime_factor, paused ? " (paused)" : "");
+  // below 1 the simulation runs slower than real time: say so
+  if (!paused && s.realtime_factor > 0 && s.realtime_factor < 0.95)
+    ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "simulation slower than real time");
+  ImGui::Text("%d masses, %zu springs", m.particle_count, m.spring_count());
+  ImGui::Text("(%zu structural, %zu shearing, %zu bending)", m.spring_count(SpringType::structural),
+              m.spring_count(SpringType::shearing), m.spring_count(SpringType::bending));
+  const StepProfile& p = s.stage_ms_per_frame;
+  ImGui::Text("ms/frame: forces %.2f, integrate %.2f, self-coll. %.2f,", p.forces, p.integrate,
+              p.self_collision);
+  ImGui::Text("          colliders %.2f, provot %.2f", p.colliders, p.provot);
+  ImGui::Text("frame %ld, t = %.3f s", session.simulated_frames(), session.state().time);
+  if (session.instability().unstable)
+    ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "unstable at step %llu: %s (press R)",
+                       static_cast<unsigned long long>(session.instability().step),
+                       session.instability().reason.c_str());
+}
+
+}  // namespace clothsim

@@ -1,0 +1,88 @@
+#include "clothsim_viewer/sim_session.h"
+
+#include <chrono>
+#include <utility>
+
+#include "clothsim/errors.h"
+
+namespace clothsim {
+namespace {
+constexpr double stats_window_seconds = 0.5;
+}
+
+SimSession::SimSession(const std::filesystem::path& path, std::optional<std::uint64_t> seed, int threads)
+    : seed_(seed), threads_(threads) {
+  Scene scene = load_scene(path);
+  if (seed_) scene.cloth.seed = *seed_;
+  build(std::move(scene), path);
+}
+
+void SimSession::build(Scene scene, const std::filesystem::path& path) {
+  scene.params.validate();
+  ClothModel model = build_cloth_model(scene.cloth);
+  auto workspace = std::make_unique<StepWorkspace>(model);
+  workspace->threads = threads_;
+  // nothing above threw: commit
+  scene_ = std::move(scene);
+  model_ = std::move(model);
+  workspace_ = std::move(workspace);
+  path_ = path;
+  scene_changed = true;
+  restart();
+}
+
+std::string SimSession::try_load(const std::filesystem::path& path) {
+  try {
+    Scene scene = load_scene(path);
+    if (seed_) scene.cloth.seed = *seed_;
+    build(std::move(scene), path);
+    return {};
+  } catch (const Error& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return path.string() + ": " + e.what();
+  }
+}
+
+void SimSession::restart() {
+  state_ = model_.initial_state();
+  simulated_frames_ = 0;
+  instability_ = Instability{};
+  workspace_->profile.reset();
+}
+
+bool SimSession::advance_frame() {
+  if (instability_.unstable) return false;
+  const auto start = std::chrono::steady_clock::now();
+  for (int s = 0; s < scene_.params.simulation_steps; ++s)
+    step(model_, scene_.colliders, scene_.params, state_, *workspace_);
+  window_step_wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  window_sim_time_ += scene_.params.simulation_steps * scene_.params.dt();
+  ++window_sim_frames_;
+  ++simulated_frames_;
+  instability_ = check_stability(model_, state_);
+  return !instability_.unstable;
+}
+
+void SimSession::count_displayed_frame(double wall_seconds) {
+  window_wall_ += wall_seconds;
+  ++window_frames_;
+  if (window_wall_ < stats_window_seconds) return;
+  // close the window: rates over its wall time, stage times per simulated frame
+  const double frames = window_sim_frames_ > 0 ? double(window_sim_frames_) : 1.0;
+  const StepProfile& p = workspace_->profile;
+  stats_.fps = window_frames_ / window_wall_;
+  stats_.sim_ms_per_frame = 1e3 * window_step_wall_ / frames;
+  stats_.realtime_factor = window_sim_time_ / window_wall_;
+  stats_.stage_ms_per_frame.forces = 1e3 * p.forces / frames;
+  stats_.stage_ms_per_frame.integrate = 1e3 * p.integrate / frames;
+  stats_.stage_ms_per_frame.self_collision = 1e3 * p.self_collision / frames;
+  stats_.stage_ms_per_frame.colliders = 1e3 * p.colliders / frames;
+  stats_.stage_ms_per_frame.provot = 1e3 * p.provot / frames;
+  stats_.stage_ms_per_frame.steps = window_sim_frames_;
+  workspace_->profile.reset();
+  window_wall_ = window_step_wall_ = window_sim_time_ = 0;
+  window_frames_ = window_sim_frames_ = 0;
+}
+
+}  // namespace clothsim

@@ -1,0 +1,34 @@
+// run_viewer: checks the options, loads the scene, opens the window, runs the app.
+#include "clothsim_viewer/viewer.h"
+
+#include <cstdio>
+
+#include "app.h"
+#include "clothsim/errors.h"
+#include "clothsim_viewer/key_script.h"
+#include "clothsim_viewer/sim_session.h"
+#include "window.h"
+
+namespace clothsim {
+
+int run_viewer(const ViewerOptions& options) {
+  if (options.frames && *options.frames < 0) throw Error("--frames must be >= 0");
+  if (!options.screenshot_path.empty() && !options.frames)
+    throw Error("--screenshot needs --frames N (the frame after which it is saved); press S in the window instead");
+  std::vector<ScriptedKey> script = parse_key_script(options.keys);
+
+  // the scene first: its errors do not need a display
+  SimSession session(options.scene_path, options.seed, options.threads);
+
+  std::string error;
+  const bool scripted = options.frames.has_value();
+  std::unique_ptr<Window> window = Window::open(1024, 800, "Cloth Simulator", !scripted, error);
+  if (!window) {
+    std::fprintf(stderr, "clothsim: %s; use --headless to simulate without a window\n", error.c_str());
+    return 2;
+  }
+  App app(options, std::move(script), session, *window);
+  return app.run();
+}
+
+}  // namespace clothsim

@@ -1,0 +1,48 @@
+#include "window.h"
+
+#include <GLFW/glfw3.h>
+
+namespace clothsim {
+namespace {
+
+// GLFW reports errors through a callback; keep the last one for our one-line message.
+std::string last_glfw_error;
+void record_error(int, const char* description) { last_glfw_error = description ? description : "unknown"; }
+
+}  // namespace
+
+std::unique_ptr<Window> Window::open(int width, int height, const std::string& title, bool vsync,
+                                     std::string& error) {
+  glfwSetErrorCallback(record_error);
+  last_glfw_error.clear();
+  if (!glfwInit()) {
+    error = "no display to open a window on (" + last_glfw_error + ")";
+    return nullptr;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_SAMPLES, 4);
+  glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+  GLFWwindow* w = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+  if (!w) {
+    error = "cannot open an OpenGL 3.3 window (" + last_glfw_error + ")";
+    glfwTerminate();
+    return nullptr;
+  }
+  glfwMakeContextCurrent(w);
+  glfwSwapInterval(vsync ? 1 : 0);
+  return std::unique_ptr<Window>(new Window(w));
+}
+
+Window::~Window() {
+  glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+bool Window::should_close() const { return glfwWindowShouldClose(window_); }
+void Window::request_close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+void Window::framebuffer_size(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }
+
+}  // namespace clothsim
