@@ -4,6 +4,8 @@
 // crash, never write a non-finite number, and never damage what is already there.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -135,6 +137,21 @@ TEST_F(HeadlessReliability, ExplodingSceneStdoutSummaryIsValidJson) {
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_FALSE(has_non_finite_token(r.out)) << r.out;
   EXPECT_TRUE(nlohmann::json::accept(r.out)) << r.out;
+}
+
+TEST_F(HeadlessReliability, ExplosionWithinAFrameGivesAReadableReason) {
+  // the reason is one readable line: no 150-digit "%f" number, no "inf m"
+  const ProcessResult r =
+      clothsim({"--headless", "-f", data("explode_within_frame.json").string(), "--frames", "100"}, work);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  const std::string line = last_line(r.err);
+  EXPECT_NE(line.find("unstable at step "), std::string::npos) << line;
+  EXPECT_LT(line.size(), 300u) << line;
+  int digits = 0, longest = 0;
+  for (char c : line) longest = std::max(longest, digits = std::isdigit(static_cast<unsigned char>(c)) ? digits + 1 : 0);
+  EXPECT_LE(longest, 12) << line;
+  EXPECT_FALSE(has_non_finite_token(line)) << line;
+  EXPECT_FALSE(has_non_finite_token(r.out)) << r.out;
 }
 
 // --- memory limit -------------------------------------------------------------
