@@ -2,6 +2,7 @@
 
 #include <stb_image.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <map>
 #include <set>
@@ -72,4 +73,14 @@ std::size_t distinct_colors(const PngImage& image) {
   for (std::size_t i = 0; i + 2 < image.rgb.size(); i += 3)
     colors.insert((image.rgb[i] << 16) | (image.rgb[i + 1] << 8) | image.rgb[i + 2]);
   return colors.size();
+}
+
+double fraction_saturated(const PngImage& image, int spread) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i + 2 < image.rgb.size(); i += 3) {
+    const int hi = std::max({image.rgb[i], image.rgb[i + 1], image.rgb[i + 2]});
+    const int lo = std::min({image.rgb[i], image.rgb[i + 1], image.rgb[i + 2]});
+    if (hi - lo > spread) ++n;
+  }
+  return double(n) / (double(image.width) * image.height);
 }

@@ -22,5 +22,7 @@ double fraction_unlike(const PngImage& image, std::array<int, 3> color, int tole
 double fraction_different(const PngImage& a, const PngImage& b, int tolerance);
 // Fraction of pixels whose channel `channel` exceeds both others by `margin`.
 double fraction_dominated_by(const PngImage& image, int channel, int margin);
+// Fraction of pixels whose largest and smallest channel differ by more than `spread`.
+double fraction_saturated(const PngImage& image, int spread);
 // Number of distinct colours.
 std::size_t distinct_colors(const PngImage& image);

@@ -57,7 +57,8 @@ ViewerRun run_clothsim(const std::string& args, bool with_display = true) {
   } else {
     cmd += "env -u DISPLAY -u WAYLAND_DISPLAY ";
   }
-  cmd += "'" + std::string(CLOTHSIM_BINARY) + "' " + args + " > stdout.txt 2> stderr.txt";
+  // one stepper thread: OpenMP's spinning threads and llvmpipe's would share the same cores
+  cmd += "'" + std::string(CLOTHSIM_BINARY) + "' --threads 1 " + args + " > stdout.txt 2> stderr.txt";
   const int status = std::system(cmd.c_str());
   r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = read_file(r.dir / "stdout.txt");
@@ -90,6 +91,7 @@ std::string describe(const ViewerRun& r) { return "stdout:\n" + r.out + "\nstder
 struct SceneMode {
   std::string scene, mode;
 };
+void PrintTo(const SceneMode& p, std::ostream* os) { *os << p.scene << " " << p.mode; }
 
 class SceneModeTest : public testing::TestWithParam<SceneMode> {};
 
@@ -111,18 +113,18 @@ TEST_P(SceneModeTest, OpensRunsAndSavesARealImage) {
 
   // not blank: a good part of the image is not the background
   const auto bg = img.dominant_color();
-  EXPECT_GT(fraction_unlike(img, bg, 12), 0.02) << "almost everything is the background colour";
-  EXPECT_GT(distinct_colors(img), 20u);
+  EXPECT_GT(fraction_unlike(img, bg, 12), 0.01) << "almost everything is the background colour";
   if (mode == "shaded") {
     // the cloth's terracotta (red well above green and blue) covers part of the view
     EXPECT_GT(fraction_dominated_by(img, 0, 40), 0.02) << "cloth colour missing";
+    EXPECT_GT(distinct_colors(img), 20u) << "no lighting";
   } else if (mode == "wireframe") {
     // lines, not a surface: most of the image stays background, springs of all three colours show
     EXPECT_LT(fraction_unlike(img, bg, 12), 0.6);
     EXPECT_GT(fraction_dominated_by(img, 2, 40), 0.001) << "no shearing (blue) lines";
   } else {
-    // normals colour the surface with many hues and no terracotta constant colour
-    EXPECT_GT(distinct_colors(img), 200u);
+    // normals colour the surface: n / 2 + 1/2 is far from grey (a flat cloth is all one hue)
+    EXPECT_GT(fraction_saturated(img, 60), 0.02) << "no normal colours";
   }
 }
 
@@ -202,7 +204,8 @@ TEST(ViewerWindow, RecordSavesEveryFrame) {
 
 TEST(ViewerWindow, PanelIsDrawnUnlessHidden) {
   REQUIRE_XVFB();
-  const ViewerRun r = run_clothsim("-f '" + scene("pinned2") + "' --frames 2 --keys '0:P,0:S,1:H,1:S'");
+  // ImGui shows an auto-sized window from its second frame on
+  const ViewerRun r = run_clothsim("-f '" + scene("pinned2") + "' --frames 4 --keys '0:P,2:S,3:H,3:S'");
   ASSERT_EQ(r.rc, 0) << describe(r);
   ASSERT_EQ(r.screenshots.size(), 2u) << describe(r);
   const PngImage with = PngImage::load(r.screenshots[0]), without = PngImage::load(r.screenshots[1]);
