@@ -36,7 +36,10 @@ int main(int argc, char** argv) {
   app.add_option("--threads", run.threads, "Threads for the stepper (default: all cores)");
   app.add_option("--screenshot", screenshot, "Viewer: save a PNG after --frames frames, then exit");
   app.add_option("--keys", keys,
-                 "Viewer: scripted key presses 'FRAME:KEY,...', e.g. '5:P,6:N,9:R' (keys P N R S 1 2 3 ESC)");
+                 "Viewer: scripted key presses 'FRAME:KEY,...' pressed at the start of displayed frame FRAME\n"
+                 "(0-based), e.g. '5:P,6:N,9:R'. Keys: P pause, N one frame while paused, R restart,\n"
+                 "S screenshot, 1/2/3 wireframe/normals/shaded, H hide panel, SPACE reset camera, ESC quit;\n"
+                 "script only: STRUCTURAL SHEARING BENDING SELFCOLLISION toggle, STATE prints a state line");
   app.add_option("--record", record_dir, "Viewer: save every frame as PNG into this directory");
   try {
     app.parse(argc, argv);

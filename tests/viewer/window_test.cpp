@@ -212,6 +212,14 @@ TEST(ViewerWindow, PanelIsDrawnUnlessHidden) {
   EXPECT_GT(fraction_different(with, without, 10), 0.02) << "no settings panel in the window";
 }
 
+TEST(ViewerWindow, EscQuitsWithExitCode0) {
+  REQUIRE_XVFB();
+  const ViewerRun r = run_clothsim("-f '" + scene("pinned2") + "' --frames 500 --keys '1:STATE,2:ESC,3:STATE'");
+  EXPECT_EQ(r.rc, 0) << describe(r);
+  ASSERT_EQ(r.states.size(), 1u) << "frames ran after ESC\n" << describe(r);
+  EXPECT_NE(r.err.find("after the last frame"), std::string::npos) << describe(r);
+}
+
 // --- errors that need no display ---------------------------------------------------------
 
 TEST(ViewerWindow, NoDisplayIsOneLineThatPointsToHeadless) {
