@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the library, CLI and tests with AddressSanitizer + UndefinedBehaviorSanitizer
 # (the `asan` preset, build-asan/) and runs the whole test suite under them,
-# except the soak (label `soak`). Any sanitizer report fails its test.
+# except the soak and tests labelled `slow` (see the asan test preset). Any sanitizer
+# report fails its test.
 #   scripts/sanitize.sh [extra ctest arguments]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
