@@ -30,7 +30,10 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(clothsim_options INTERFACE)
 # -ffp-contract=off: no fused multiply-add contraction, so vectorised and scalar
 # code round identically and the fast step matches the reference bit for bit.
-target_compile_options(clothsim_options INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off
+# -fno-math-errno: sqrt is then one instruction the loops can vectorise (nothing reads errno).
+# -fno-trapping-math: lets floor() and float-to-int conversions vectorise; no rounding changes.
+target_compile_options(clothsim_options INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno
+  -fno-trapping-math
   $<$<CONFIG:Release>:-O3>)
 if(CLOTHSIM_HAS_MARCH_NATIVE)
   target_compile_options(clothsim_options INTERFACE -march=native)

@@ -3,7 +3,6 @@ add_library(clothsim_core
   src/cloth_model.cpp
   src/cloth_state.cpp
   src/sim_params.cpp
-  src/colliders.cpp
   src/spatial_hash.cpp
   src/step.cpp
   src/cloth_metrics.cpp

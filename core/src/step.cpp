@@ -1,3 +1,7 @@
+// The time step. Each stage is a kernel over a range of masses (or of hash
+// buckets) that reads like the assignment's loop; simulate_steps() runs the
+// kernels inside one OpenMP parallel region, each thread on its own range,
+// with a barrier wherever a stage reads what another thread wrote.
 #include "clothsim/step.h"
 
 #include <omp.h>
@@ -9,17 +13,16 @@
 namespace clothsim {
 namespace {
 
-// Grids smaller than this run on one thread: forking costs more than it saves.
+// Grids smaller than this run on one thread: the barriers cost more than they save.
 constexpr int parallel_threshold = 1024;
 
-int thread_count(const StepWorkspace& ws) { return ws.threads > 0 ? ws.threads : omp_get_max_threads(); }
+using Clock = std::chrono::steady_clock;
 
-// Adds the seconds `fn` takes to `slot`.
-template <class Fn>
-void timed(double& slot, Fn&& fn) {
-  const auto start = std::chrono::steady_clock::now();
-  fn();
-  slot += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+double seconds_since(Clock::time_point& mark) {
+  const auto now = Clock::now();
+  const double s = std::chrono::duration<double>(now - mark).count();
+  mark = now;
+  return s;
 }
 
 std::ptrdiff_t max_family_offset(const ClothModel& model) {
@@ -28,56 +31,52 @@ std::ptrdiff_t max_family_offset(const ClothModel& model) {
   return m;
 }
 
-}  // namespace
+struct Range {
+  int begin, end;
+};
 
-StepWorkspace::StepWorkspace(const ClothModel& model) {
-  // Padded by the largest offset so the gather can read slot p + offset
-  // without a bounds test: the padding stays zero.
-  const std::size_t padded = model.particle_count + max_family_offset(model);
-  for (Coords& force : family_force)
-    for (auto& axis : force) axis.assign(padded, 0.0);
-  for (auto& axis : correction) axis.assign(model.particle_count, 0.0);
-  hash.reserve(model.particle_count);
+// Thread t's share of [0, n), cut at multiples of 8 doubles (one cache line).
+Range share(int n, int t, int threads) {
+  auto cut = [&](int k) { return k == threads ? n : std::min(n, (int)((long long)n * k / threads) & ~7); };
+  return {cut(t), cut(t + 1)};
 }
 
-void accumulate_spring_forces(const ClothModel& model, const SimParams& params,
-                              const ClothState& state, StepWorkspace& ws) {
-  const int n = model.particle_count;
-  const double* x = state.position[0].data();
-  const double* y = state.position[1].data();
-  const double* z = state.position[2].data();
-  for (int f = 0; f < spring_family_count; ++f) {
-    const SpringFamily& fam = model.spring_families[f];
-    if (!params.spring_type_enabled(static_cast<int>(fam.type))) continue;
-    const std::ptrdiff_t off = fam.offset;
-    const double* rest = fam.rest_length.data();
-    const double* exists = fam.exists.data();
-    double* fx = ws.family_force[f][0].data();
-    double* fy = ws.family_force[f][1].data();
-    double* fz = ws.family_force[f][2].data();
-    const double ks = params.ks;
-    // Hooke: F_a = ks (|pb - pa| - l) (pb - pa) / |pb - pa|, and F_b = -F_a.
-#pragma omp parallel for simd num_threads(thread_count(ws)) if (n >= parallel_threshold) schedule(static)
-    for (std::ptrdiff_t a = off; a < n; ++a) {
-      const double dx = x[a - off] - x[a], dy = y[a - off] - y[a], dz = z[a - off] - z[a];
-      const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
-      const double s = len > 0.0 ? exists[a] * ks * (len - rest[a]) / len : 0.0;
-      fx[a] = s * dx;
-      fy[a] = s * dy;
-      fz[a] = s * dz;
-    }
+// Hooke for one family over slots [begin, end), b = a - off:
+// F_a = ks (|pb - pa| - l) / |pb - pa| (pb - pa) on a, and -F_a on b.
+void family_forces(const double* __restrict x, const double* __restrict y, const double* __restrict z,
+                   std::ptrdiff_t off, const double* __restrict rest, const double* __restrict exists,
+                   double ks, double* __restrict fx, double* __restrict fy, double* __restrict fz, int begin,
+                   int end) {
+  for (int a = begin; a < end; ++a) {
+    const double dx = x[a - off] - x[a], dy = y[a - off] - y[a], dz = z[a - off] - z[a];
+    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double s = len > 0.0 ? exists[a] * ks * (len - rest[a]) / len : 0.0;
+    fx[a] = s * dx;
+    fy[a] = s * dy;
+    fz[a] = s * dz;
   }
 }
 
-void integrate_verlet(const ClothModel& model, const SimParams& params, ClothState& state,
-                      StepWorkspace& ws) {
-  const int n = model.particle_count;
+void spring_forces(const ClothModel& model, const SimParams& params, const ClothState& state,
+                   StepWorkspace& ws, Range r) {
+  for (int f = 0; f < spring_family_count; ++f) {
+    const SpringFamily& fam = model.spring_families[f];
+    if (!params.spring_type_enabled(static_cast<int>(fam.type))) continue;
+    Coords& force = ws.family_force[f];
+    family_forces(state.position[0].data(), state.position[1].data(), state.position[2].data(), fam.offset,
+                  fam.rest_length.data(), fam.exists.data(), params.ks, force[0].data(), force[1].data(),
+                  force[2].data(), std::max(r.begin, static_cast<int>(fam.offset)), r.end);
+  }
+}
+
+// Damped Verlet over [begin, end), written into last_position (swapped after):
+// x(t+dt) = x(t) + (1 - d/100) (x(t) - x(t-dt)) + F/m dt^2; pinned masses stay.
+void verlet(const ClothModel& model, const SimParams& params, ClothState& state, StepWorkspace& ws, Range r) {
   const double mass = model.point_mass(params);
   const double dt = params.dt();
   const double keep = 1.0 - params.damping / 100.0;
   const double dt2_over_m = dt * dt / mass;
-  const double* free_weight = model.free_weight.data();
-  // The enabled families, gathered once so the particle loop stays branch-free.
+  const double* __restrict free_weight = model.free_weight.data();
   const double* fam_force[spring_family_count];
   std::ptrdiff_t fam_offset[spring_family_count];
   for (int axis = 0; axis < 3; ++axis) {
@@ -89,23 +88,140 @@ void integrate_verlet(const ClothModel& model, const SimParams& params, ClothSta
       fam_offset[families++] = fam.offset;
     }
     const double external = mass * params.gravity[axis];  // N, F = m a
-    const double* cur = state.position[axis].data();
-    double* next = state.last_position[axis].data();  // overwritten in place, then swapped
-    // x(t+dt) = x(t) + (1 - d/100) (x(t) - x(t-dt)) + F/m dt^2; pinned masses stay.
-#pragma omp parallel for simd num_threads(thread_count(ws)) if (n >= parallel_threshold) schedule(static)
-    for (int p = 0; p < n; ++p) {
-      double force = external;
+    const double* __restrict cur = state.position[axis].data();
+    double* __restrict next = state.last_position[axis].data();
+    // In blocks that stay in L1, so each loop below is a plain vectorised sweep.
+    constexpr int block = 512;
+    for (int start = r.begin; start < r.end; start += block) {
+      const int len = std::min(block, r.end - start);
+      double force[block];
+      for (int q = 0; q < len; ++q) force[q] = external;
       // as end a of each family's spring at slot p, then end b of the one at p + offset:
       // the order the flat spring list visits them, so sums round the same way
       for (int k = 0; k < families; ++k) {
-        force += fam_force[k][p];
-        force -= fam_force[k][p + fam_offset[k]];
+        const double* __restrict as_a = fam_force[k] + start;
+        const double* __restrict as_b = fam_force[k] + start + fam_offset[k];
+        for (int q = 0; q < len; ++q) {
+          force[q] += as_a[q];
+          force[q] -= as_b[q];
+        }
       }
-      const double w = free_weight[p];
-      next[p] = cur[p] + w * keep * (cur[p] - next[p]) + w * force * dt2_over_m;
+      for (int q = 0; q < len; ++q) {
+        const int p = start + q;
+        const double w = free_weight[p];
+        next[p] = cur[p] + w * keep * (cur[p] - next[p]) + w * force[q] * dt2_over_m;
+      }
     }
-    std::swap(state.position[axis], state.last_position[axis]);
   }
+}
+
+// Whether any spring of one family in slots [begin, end) is longer than 1.1 rest.
+bool any_over_limit(const double* __restrict x, const double* __restrict y, const double* __restrict z,
+                    std::ptrdiff_t off, const double* __restrict rest, const double* __restrict exists, int begin,
+                    int end) {
+  // excess > 0 where a spring is over its limit; a sum of 0/1 vectorises where a bool does not
+  int over = 0;
+  for (int a = begin; a < end; ++a) {
+    const double dx = x[a - off] - x[a], dy = y[a - off] - y[a], dz = z[a - off] - z[a];
+    const double max_len = 1.1 * rest[a];
+    over += (exists[a] * (dx * dx + dy * dy + dz * dz - max_len * max_len)) > 0.0;
+  }
+  return over > 0;
+}
+
+void swap_positions(ClothState& state) {
+  for (int axis = 0; axis < 3; ++axis) std::swap(state.position[axis], state.last_position[axis]);
+}
+
+// Part 4 over hash buckets [begin, end): every pair of masses in one box
+// closer than 2 * thickness pushes both apart; each free mass then moves by
+// the average of its pushes / simulation_steps. All pushes of a bucket are
+// computed before any is applied (Jacobi), and boxes never share masses, so
+// buckets are independent. Pairs run in increasing order, so each mass's
+// pushes add up in the order of its neighbours' indices.
+void self_collide_buckets(const ClothModel& model, const SimParams& params, ClothState& state,
+                          StepWorkspace& ws, Range buckets) {
+  const SpatialHash& hash = ws.hash;
+  const int* entries = hash.entries().data();
+  double* __restrict x = state.position[0].data();
+  double* __restrict y = state.position[1].data();
+  double* __restrict z = state.position[2].data();
+  double* __restrict sx = ws.push_sum[0].data();
+  double* __restrict sy = ws.push_sum[1].data();
+  double* __restrict sz = ws.push_sum[2].data();
+  int* __restrict count = ws.push_count.data();
+  const double min_dist = 2.0 * model.thickness;
+  const double min_dist2 = min_dist * min_dist;
+  const double steps = params.simulation_steps;
+  for (int b = buckets.begin; b < buckets.end; ++b) {
+    const int first = hash.bucket_start(b), last = hash.bucket_start(b + 1);
+    if (last - first < 2) continue;
+    for (int e = first; e < last; ++e) sx[e] = sy[e] = sz[e] = count[e] = 0;
+    for (int e = first; e < last; ++e) {
+      const int i = entries[e];
+      const CellKey key = hash.key_of(i);
+      for (int g = e + 1; g < last; ++g) {
+        const int j = entries[g];
+        if (hash.key_of(j) != key) continue;
+        const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+        const double dist2 = dx * dx + dy * dy + dz * dz;
+        if (dist2 >= min_dist2 || dist2 == 0.0) continue;
+        const double dist = std::sqrt(dist2);
+        const double k = (min_dist - dist) / dist;  // push on i: (pi - pj) k; on j: the opposite
+        sx[e] += dx * k, sy[e] += dy * k, sz[e] += dz * k, ++count[e];
+        sx[g] -= dx * k, sy[g] -= dy * k, sz[g] -= dz * k, ++count[g];
+      }
+    }
+    for (int e = first; e < last; ++e) {
+      const int i = entries[e];
+      if (count[e] == 0 || model.pinned[i]) continue;
+      x[i] += sx[e] / count[e] / steps;
+      y[i] += sy[e] / count[e] / steps;
+      z[i] += sz[e] / count[e] / steps;
+    }
+  }
+}
+
+void collide_range(const ClothModel& model, const Colliders& colliders, ClothState& state, Range r) {
+  if (colliders.empty()) return;
+  for (int i = r.begin; i < r.end; ++i) {
+    if (model.pinned[i]) continue;
+    state.set(i, collide_all(colliders, state.get(i), state.get_last(i)));
+  }
+}
+
+}  // namespace
+
+StepWorkspace::StepWorkspace(const ClothModel& model) {
+  // Padded by the largest offset so the Verlet gather can read slot
+  // p + offset without a bounds test: the padding stays zero.
+  const std::size_t padded = model.particle_count + max_family_offset(model);
+  for (Coords& force : family_force)
+    for (auto& axis : force) axis.assign(padded, 0.0);
+  for (auto& axis : push_sum) axis.assign(model.particle_count, 0.0);
+  push_count.assign(model.particle_count, 0);
+  hash.reserve(model.particle_count);
+}
+
+void accumulate_spring_forces(const ClothModel& model, const SimParams& params, const ClothState& state,
+                              StepWorkspace& ws) {
+  spring_forces(model, params, state, ws, {0, model.particle_count});
+}
+
+void integrate_verlet(const ClothModel& model, const SimParams& params, ClothState& state, StepWorkspace& ws) {
+  verlet(model, params, state, ws, {0, model.particle_count});
+  swap_positions(state);
+}
+
+void self_collide(const ClothModel& model, const SimParams& params, ClothState& state, StepWorkspace& ws) {
+  if (params.self_collision == SelfCollisionMode::off) return;
+  ws.hash.build(state.position, model.hash_box_size());
+  self_collide_buckets(model, params, state, ws, {0, ws.hash.bucket_count()});
+}
+
+void collide_objects(const ClothModel& model, const Colliders& colliders, ClothState& state,
+                     const StepWorkspace&) {
+  collide_range(model, colliders, state, {0, model.particle_count});
 }
 
 Vec3 self_collision_push(const Vec3& pi, const Vec3& pj, double thickness) {
@@ -115,51 +231,6 @@ Vec3 self_collision_push(const Vec3& pi, const Vec3& pj, double thickness) {
   if (dist2 >= min_dist * min_dist || dist2 == 0.0) return Vec3::Zero();
   const double dist = std::sqrt(dist2);
   return d * ((min_dist - dist) / dist);
-}
-
-void self_collide(const ClothModel& model, const SimParams& params, ClothState& state,
-                  StepWorkspace& ws) {
-  if (params.self_collision == SelfCollisionMode::off) return;
-  const int n = model.particle_count;
-  ws.hash.build(state.position, model.hash_box_size());
-  const double min_dist2 = 4.0 * model.thickness * model.thickness;
-  const double steps = params.simulation_steps;
-  // Every correction is computed from the positions before any is applied
-  // (Jacobi), so the result does not depend on the order of the masses.
-#pragma omp parallel for num_threads(thread_count(ws)) if (n >= parallel_threshold) schedule(static)
-  for (int i = 0; i < n; ++i) {
-    Vec3 sum = Vec3::Zero();
-    int touching = 0;
-    if (!model.pinned[i]) {
-      const Vec3 pi = state.get(i);
-      ws.hash.for_each_neighbour(i, [&](int j) {
-        const Vec3 pj = state.get(j);
-        const double dist2 = (pi - pj).squaredNorm();
-        if (dist2 >= min_dist2 || dist2 == 0.0) return;
-        sum += self_collision_push(pi, pj, model.thickness);
-        ++touching;
-      });
-    }
-    const Vec3 corr = touching ? Vec3(sum / touching / steps) : Vec3::Zero();
-    for (int axis = 0; axis < 3; ++axis) ws.correction[axis][i] = corr[axis];
-  }
-  for (int axis = 0; axis < 3; ++axis) {
-    double* p = state.position[axis].data();
-    const double* c = ws.correction[axis].data();
-#pragma omp simd
-    for (int i = 0; i < n; ++i) p[i] += c[i];
-  }
-}
-
-void collide_objects(const ClothModel& model, const Colliders& colliders, ClothState& state,
-                     const StepWorkspace& ws) {
-  if (colliders.empty()) return;
-  const int n = model.particle_count;
-#pragma omp parallel for num_threads(thread_count(ws)) if (n >= parallel_threshold) schedule(static)
-  for (int i = 0; i < n; ++i) {
-    if (model.pinned[i]) continue;
-    state.set(i, collide_all(colliders, state.get(i), state.get_last(i)));
-  }
 }
 
 void provot_correct(Vec3& pa, bool a_pinned, Vec3& pb, bool b_pinned, double rest_length) {
@@ -182,20 +253,28 @@ void provot_correct(Vec3& pa, bool a_pinned, Vec3& pb, bool b_pinned, double res
 void enforce_provot(const ClothModel& model, ClothState& state) {
   // Sequential in spring order (Gauss-Seidel), as the original: each
   // correction sees the ones before it. Every spring, enabled or not.
+  // Springs are checked 8 at a time in a vectorisable pass; only a group
+  // with a spring over its limit is walked one by one, so skipping the
+  // others changes nothing (their positions have not moved since).
+  constexpr int group = 8;
+  double* x = state.position[0].data();
+  double* y = state.position[1].data();
+  double* z = state.position[2].data();
+  const int n = model.particle_count;
   for (const SpringFamily& fam : model.spring_families) {
     const std::ptrdiff_t off = fam.offset;
-    for (std::ptrdiff_t a = off; a < model.particle_count; ++a) {
-      if (fam.exists[a] == 0.0) continue;
-      const std::ptrdiff_t b = a - off;
-      const double dx = state.position[0][b] - state.position[0][a];
-      const double dy = state.position[1][b] - state.position[1][a];
-      const double dz = state.position[2][b] - state.position[2][a];
-      const double max_len = 1.1 * fam.rest_length[a];
-      if (dx * dx + dy * dy + dz * dz <= max_len * max_len) continue;
-      Vec3 pa = state.get(static_cast<int>(a)), pb = state.get(static_cast<int>(b));
-      provot_correct(pa, model.pinned[a], pb, model.pinned[b], fam.rest_length[a]);
-      state.set(static_cast<int>(a), pa);
-      state.set(static_cast<int>(b), pb);
+    const double* rest = fam.rest_length.data();
+    for (int start = static_cast<int>(off); start < n; start += group) {
+      const int stop = std::min(start + group, n);
+      if (!any_over_limit(x, y, z, off, rest, fam.exists.data(), start, stop)) continue;
+      for (int a = start; a < stop; ++a) {
+        if (!any_over_limit(x, y, z, off, rest, fam.exists.data(), a, a + 1)) continue;
+        const int b = static_cast<int>(a - off);
+        Vec3 pa = state.get(a), pb = state.get(b);
+        provot_correct(pa, model.pinned[a], pb, model.pinned[b], rest[a]);
+        state.set(a, pa);
+        state.set(b, pb);
+      }
     }
   }
 }
@@ -219,22 +298,65 @@ Instability check_stability(const ClothModel& model, const ClothState& state) {
   return {};
 }
 
-void step(const ClothModel& model, const Colliders& colliders, const SimParams& params,
-          ClothState& state, StepWorkspace& ws) {
+void simulate_steps(const ClothModel& model, const Colliders& colliders, const SimParams& params,
+                    ClothState& state, StepWorkspace& ws, int steps) {
+  const int n = model.particle_count;
+  const bool self_collision = params.self_collision != SelfCollisionMode::off;
+  const Vec3 box = model.hash_box_size();
   StepProfile& prof = ws.profile;
-  // forces: external and springs
-  timed(prof.forces, [&] { accumulate_spring_forces(model, params, state, ws); });
-  // damped Verlet: new position, last position
-  timed(prof.integrate, [&] { integrate_verlet(model, params, state, ws); });
-  // keep masses of the cloth apart
-  timed(prof.self_collision, [&] { self_collide(model, params, state, ws); });
-  // push masses out of spheres and back over planes
-  timed(prof.colliders, [&] { collide_objects(model, colliders, state, ws); });
-  // no spring longer than 1.1 rest length
-  timed(prof.provot, [&] { enforce_provot(model, state); });
-  state.time += params.dt();
-  ++state.step_count;
-  ++prof.steps;
+  const int threads = n >= parallel_threshold ? (ws.threads > 0 ? ws.threads : omp_get_max_threads()) : 1;
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    const Range mine = share(n, t, team);
+    const Range my_buckets = share(ws.hash.bucket_count(), t, team);
+    Clock::time_point mark = Clock::now();  // the master's clock is the one that counts
+    // Waits for every thread, then the master books the time since its last mark.
+    auto sync = [&](double& slot) {
+#pragma omp barrier
+#pragma omp master
+      slot += seconds_since(mark);
+    };
+    for (int s = 0; s < steps; ++s) {
+      // forces: external and springs
+      spring_forces(model, params, state, ws, mine);
+      sync(prof.forces);
+      // damped Verlet: new position, last position
+      verlet(model, params, state, ws, mine);
+#pragma omp barrier
+#pragma omp master
+      swap_positions(state);
+      sync(prof.integrate);
+      // keep masses of the cloth apart
+      if (self_collision) {
+        ws.hash.compute_keys(state.position, box, mine.begin, mine.end);
+#pragma omp barrier
+#pragma omp master
+        ws.hash.sort_by_bucket();
+#pragma omp barrier
+        self_collide_buckets(model, params, state, ws, my_buckets);
+        sync(prof.self_collision);
+      }
+      // push masses out of spheres and back over planes
+      collide_range(model, colliders, state, mine);
+      sync(prof.colliders);
+      // no spring longer than 1.1 rest length (sequential, see enforce_provot)
+#pragma omp master
+      {
+        enforce_provot(model, state);
+        state.time += params.dt();
+        ++state.step_count;
+        ++prof.steps;
+        prof.provot += seconds_since(mark);
+      }
+#pragma omp barrier
+    }
+  }
+}
+
+void step(const ClothModel& model, const Colliders& colliders, const SimParams& params, ClothState& state,
+          StepWorkspace& ws) {
+  simulate_steps(model, colliders, params, state, ws, 1);
 }
 
 }  // namespace clothsim

@@ -19,18 +19,23 @@ inline CellKey cell_key(const Vec3& p, const Vec3& box_size) { return cell_key(p
 
 class SpatialHash {
  public:
-  // Sizes the arrays for `particle_count` masses; build() then allocates nothing.
+  // Sizes the arrays for `particle_count` masses; building then allocates nothing.
   void reserve(int particle_count);
+  // Building is two phases so threads can share the first:
+  // the keys of masses [begin, end) (any thread, disjoint ranges), then
+  // the counting sort that groups masses by bucket (one thread).
+  void compute_keys(const Coords& position, const Vec3& box_size, int begin, int end);
+  void sort_by_bucket();
   void build(const Coords& position, const Vec3& box_size);
 
   CellKey key_of(int particle) const { return key_[particle]; }
-  // Masses whose bucket matches `key`'s: [begin, end) into entries(); callers
-  // still compare key_of() because two boxes may share a bucket.
-  int bucket_begin(CellKey key) const { return cell_start_[bucket(key)]; }
-  int bucket_end(CellKey key) const { return cell_start_[bucket(key) + 1]; }
+  int bucket_count() const { return static_cast<int>(mask_) + 1; }
+  // Bucket b's masses are entries()[bucket_start(b) .. bucket_start(b + 1)), in
+  // increasing order. A bucket may hold masses of two boxes: compare key_of().
+  int bucket_start(int b) const { return cell_start_[b]; }
   const std::vector<int>& entries() const { return entries_; }
 
-  // Calls fn(j) for every mass j != i in the same box as i.
+  // Calls fn(j) for every mass j != i in the same box as i, in increasing order.
   template <class Fn>
   void for_each_neighbour(int i, Fn&& fn) const {
     const CellKey k = key_[i];
@@ -46,6 +51,7 @@ class SpatialHash {
 
   std::uint32_t mask_ = 0;          // bucket count - 1 (a power of two)
   std::vector<CellKey> key_;        // per mass
+  std::vector<std::uint32_t> bucket_of_;  // per mass
   std::vector<int> cell_start_;     // per bucket, prefix sums; size buckets + 1
   std::vector<int> entries_;        // masses grouped by bucket
 };

@@ -25,7 +25,8 @@ struct StepProfile {
 struct StepWorkspace {
   explicit StepWorkspace(const ClothModel& model);
   std::array<Coords, spring_family_count> family_force;  // N, force on slot a of each family
-  Coords correction;                                       // m, self-collision displacement
+  Coords push_sum;                 // m, self-collision pushes summed per hash entry slot
+  std::vector<int> push_count;     // pushes per hash entry slot
   SpatialHash hash;
   StepProfile profile;
   int threads = 0;  // 0 = OpenMP's default; 1 = single thread
@@ -44,7 +45,13 @@ struct Instability {
 void step(const ClothModel& model, const Colliders& colliders, const SimParams& params,
           ClothState& state, StepWorkspace& workspace);
 
-// The stages, in order, for tests and benchmarks.
+// `steps` consecutive steps in one parallel region (threads start once, not
+// once per stage): what the viewer and the headless runner call per frame.
+void simulate_steps(const ClothModel& model, const Colliders& colliders, const SimParams& params,
+                    ClothState& state, StepWorkspace& workspace, int steps);
+
+// The stages, in order, each over the whole cloth on the calling thread, for
+// tests and benchmarks.
 void accumulate_spring_forces(const ClothModel& model, const SimParams& params,
                               const ClothState& state, StepWorkspace& ws);
 void integrate_verlet(const ClothModel& model, const SimParams& params, ClothState& state,

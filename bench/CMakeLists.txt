@@ -1,0 +1,13 @@
+find_package(benchmark REQUIRED)
+
+# The table of issue 6: steps/s, realtime factor, per-stage ms and memory.
+add_executable(clothsim-bench clothsim_bench.cpp bench_scenes.cpp)
+target_link_libraries(clothsim-bench PRIVATE clothsim_core clothsim_options CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(clothsim-bench PRIVATE CLOTHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+set_target_properties(clothsim-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Google Benchmark of the step's stages.
+add_executable(clothsim-stage-bench stages_bench.cpp bench_scenes.cpp)
+target_link_libraries(clothsim-stage-bench PRIVATE clothsim_core clothsim_options benchmark::benchmark)
+target_compile_definitions(clothsim-stage-bench PRIVATE CLOTHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+set_target_properties(clothsim-stage-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

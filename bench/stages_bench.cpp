@@ -1,0 +1,91 @@
+// Google Benchmark of each stage of the step, on selfCollision at 50x50 and
+// 200x200 after 0.25 simulated seconds (the cloth is folding), one thread.
+#include <benchmark/benchmark.h>
+
+#include "bench_scenes.h"
+#include "clothsim/step.h"
+
+namespace {
+
+using namespace clothsim;
+
+struct Fixture {
+  explicit Fixture(int n)
+      : scene(n == 50 ? bench::seed_scene("selfCollision") : bench::scaled_self_collision(n)),
+        model(build_cloth_model(scene.cloth)),
+        state(model.initial_state()),
+        ws(model) {
+    ws.threads = 1;
+    simulate_steps(model, scene.colliders, scene.params, state, ws, 675);
+  }
+  Scene scene;
+  ClothModel model;
+  ClothState state;
+  StepWorkspace ws;
+};
+
+Fixture& fixture(int n) {
+  static Fixture small(50), large(200);
+  return n == 50 ? small : large;
+}
+
+void BM_SpringForces(benchmark::State& st) {
+  Fixture& f = fixture(static_cast<int>(st.range(0)));
+  for (auto _ : st) accumulate_spring_forces(f.model, f.scene.params, f.state, f.ws);
+  st.SetItemsProcessed(st.iterations() * static_cast<long>(f.model.spring_count()));
+}
+
+void BM_Verlet(benchmark::State& st) {
+  Fixture& f = fixture(static_cast<int>(st.range(0)));
+  ClothState s = f.state;
+  for (auto _ : st) integrate_verlet(f.model, f.scene.params, s, f.ws);
+  st.SetItemsProcessed(st.iterations() * f.model.particle_count);
+}
+
+void BM_SelfCollision(benchmark::State& st) {
+  Fixture& f = fixture(static_cast<int>(st.range(0)));
+  ClothState s = f.state;
+  for (auto _ : st) {
+    s.position = f.state.position;  // the same configuration every time
+    self_collide(f.model, f.scene.params, s, f.ws);
+  }
+  st.SetItemsProcessed(st.iterations() * f.model.particle_count);
+}
+
+void BM_HashBuild(benchmark::State& st) {
+  Fixture& f = fixture(static_cast<int>(st.range(0)));
+  for (auto _ : st) f.ws.hash.build(f.state.position, f.model.hash_box_size());
+  st.SetItemsProcessed(st.iterations() * f.model.particle_count);
+}
+
+void BM_Colliders(benchmark::State& st) {
+  Fixture& f = fixture(static_cast<int>(st.range(0)));
+  ClothState s = f.state;
+  for (auto _ : st) collide_objects(f.model, f.scene.colliders, s, f.ws);
+  st.SetItemsProcessed(st.iterations() * f.model.particle_count);
+}
+
+void BM_Provot(benchmark::State& st) {
+  Fixture& f = fixture(static_cast<int>(st.range(0)));
+  ClothState s = f.state;
+  for (auto _ : st) enforce_provot(f.model, s);
+  st.SetItemsProcessed(st.iterations() * static_cast<long>(f.model.spring_count()));
+}
+
+void BM_WholeStep(benchmark::State& st) {
+  Fixture& f = fixture(static_cast<int>(st.range(0)));
+  for (auto _ : st) step(f.model, f.scene.colliders, f.scene.params, f.state, f.ws);
+  st.SetItemsProcessed(st.iterations() * f.model.particle_count);
+}
+
+BENCHMARK(BM_SpringForces)->Arg(50)->Arg(200);
+BENCHMARK(BM_Verlet)->Arg(50)->Arg(200);
+BENCHMARK(BM_HashBuild)->Arg(50)->Arg(200);
+BENCHMARK(BM_SelfCollision)->Arg(50)->Arg(200);
+BENCHMARK(BM_Colliders)->Arg(50)->Arg(200);
+BENCHMARK(BM_Provot)->Arg(50)->Arg(200);
+BENCHMARK(BM_WholeStep)->Arg(50)->Arg(200);
+
+}  // namespace
+
+BENCHMARK_MAIN();
