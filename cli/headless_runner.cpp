@@ -130,7 +130,7 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
   out << text << "\n";
   if (!o.summary_path.empty()) write_file_atomically(o.summary_path, text + "\n");
   if (instability.unstable) {
-    progress_out << "error: the simulation became unstable at step " << instability.step << ": " << instability.reason
+    progress_out << "clothsim: the simulation became unstable at step " << instability.step << ": " << instability.reason
         << " (try a smaller ks or more simulation_steps)\n";
     return 3;
   }

@@ -15,11 +15,20 @@ set(CORE_TESTS
   reference_step_test
   scenes_end_to_end_test
 )
+# Minutes under the sanitizers: the sanitizer run leaves these out (label slow).
+set(SLOW_TESTS reference_step_test scenes_end_to_end_test)
+# ctest runs tests side by side: one OpenMP thread each, waiting without
+# spinning, unless a test asks for threads itself.
+set(TEST_ENV "CLOTHSIM_SCENE_DIR=${CMAKE_SOURCE_DIR}/scene;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
 foreach(t ${CORE_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE clothsim_core test_support clothsim_options GTest::gtest_main)
+  set(labels core)
+  if(t IN_LIST SLOW_TESTS)
+    set(labels slow)
+  endif()
   gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "CLOTHSIM_SCENE_DIR=${CMAKE_SOURCE_DIR}/scene")
+    PROPERTIES ENVIRONMENT "${TEST_ENV}" LABELS "${labels}" TIMEOUT 900)
 endforeach()
 
 add_library(test_support STATIC test_support.cpp reference_step.cpp)

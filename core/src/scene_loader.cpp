@@ -33,10 +33,41 @@ namespace {
 
 using nlohmann::json;
 
+// The start of v's JSON text, stopping soon after `limit` characters: dump()
+// would recurse through the whole value (a stack overflow on deep nesting).
+void preview(const json& v, std::string& out, std::size_t limit) {
+  if (!v.is_array() && !v.is_object()) {
+    out += v.dump();
+    return;
+  }
+  const bool object = v.is_object();
+  out += object ? '{' : '[';
+  bool first = true;
+  for (auto it = v.begin(); it != v.end() && out.size() <= limit; ++it) {
+    if (!first) out += ',';
+    first = false;
+    if (object) out += json(it.key()).dump() + ':';
+    preview(it.value(), out, limit);
+  }
+  out += object ? '}' : ']';
+}
+
 std::string describe(const json& v) {
-  std::string text = v.dump();
+  std::string text;
+  preview(v, text, 40);
   if (text.size() > 40) text = text.substr(0, 37) + "...";
   return std::string(v.type_name()) + " " + text;
+}
+
+// A key as it can stand in a one-line message: quoted and escaped when it
+// holds control characters, quotes or backslashes, and cut when long.
+std::string printable_key(const std::string& key) {
+  bool plain = key.size() <= 40;
+  for (unsigned char ch : key) plain = plain && ch >= 0x20 && ch != 0x7f && ch != '"' && ch != '\\';
+  if (plain) return key;
+  std::string text = json(key).dump();
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  return text;
 }
 
 std::string join_path(const std::string& parent, const std::string& key) {
@@ -64,7 +95,7 @@ class Reader {
       if (known) continue;
       std::string list;
       for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      fail(join_path(path, key), "unknown key (expected one of: " + list + ")");
+      fail(join_path(path, printable_key(key)), "unknown key (expected one of: " + list + ")");
     }
   }
 

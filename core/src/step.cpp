@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace clothsim {
 namespace {
@@ -281,17 +283,23 @@ void enforce_provot(const ClothModel& model, ClothState& state) {
 
 Instability check_stability(const ClothModel& model, const ClothState& state) {
   const double limit = std::max(model.width, model.height);
+  auto text = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return std::string(buf);
+  };
   for (int i = 0; i < model.particle_count; ++i) {
-    const Vec3 p = state.get(i);
+    const Vec3 p = state.get(i), last = state.get_last(i);
     Instability bad{true, state.step_count, i, ""};
     if (!p.allFinite()) {
       bad.reason = "mass " + std::to_string(i) + " has a non-finite position";
       return bad;
     }
-    const double moved = (p - state.get_last(i)).norm();
+    // hypot: no overflow to inf when the distance itself is finite
+    const double moved = std::hypot(p.x() - last.x(), p.y() - last.y(), p.z() - last.z());
     if (!(moved <= limit)) {
-      bad.reason = "mass " + std::to_string(i) + " moved " + std::to_string(moved) +
-                   " m in one step, more than the cloth's size (" + std::to_string(limit) + " m)";
+      bad.reason = "mass " + std::to_string(i) + " moved " + text(moved) + " m in one step, more than the cloth's size (" +
+                   text(limit) + " m)";
       return bad;
     }
   }
