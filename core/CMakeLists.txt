@@ -10,6 +10,9 @@ add_library(clothsim_core
   src/obj_export.cpp
   src/atomic_file.cpp
   src/scene_loader.cpp
+  src/bvh.cpp
+  src/obj_loader.cpp
+  src/mesh_collider.cpp
 )
 target_include_directories(clothsim_core PUBLIC include)
 target_link_libraries(clothsim_core

@@ -244,6 +244,77 @@ Plane read_plane(const Reader& r, const json& p, const std::string& path) {
   return plane;
 }
 
+Box read_box(const Reader& r, const json& b, const std::string& path) {
+  r.reject_unknown_keys(b, path, {"center", "half_extents", "rotation_deg", "friction"});
+  Box box;
+  box.center = r.vec3(r.required(b, path, "center"), path + ".center");
+  const std::string half_path = path + ".half_extents";
+  const json& half = r.required(b, path, "half_extents");
+  box.half_extents = r.vec3(half, half_path);
+  for (int k = 0; k < 3; ++k) r.positive(half[k], half_path + "[" + std::to_string(k) + "]");
+  if (b.contains("rotation_deg"))
+    box.rotation = rotation_from_degrees(r.vec3(b["rotation_deg"], path + ".rotation_deg"));
+  box.friction = r.friction(b, path);
+  return box;
+}
+
+Capsule read_capsule(const Reader& r, const json& c, const std::string& path) {
+  r.reject_unknown_keys(c, path, {"a", "b", "radius", "friction"});
+  Capsule capsule;
+  capsule.a = r.vec3(r.required(c, path, "a"), path + ".a");
+  capsule.b = r.vec3(r.required(c, path, "b"), path + ".b");  // a == b is a sphere
+  capsule.radius = r.positive(r.required(c, path, "radius"), path + ".radius");
+  capsule.friction = r.friction(c, path);
+  return capsule;
+}
+
+// "obj" is relative to the scene file's directory; OBJ errors name the OBJ
+// file and line, after the scene file and JSON path.
+MeshCollider read_mesh(const Reader& r, const json& m, const std::string& path,
+                       const std::filesystem::path& scene_dir) {
+  r.reject_unknown_keys(m, path, {"obj", "offset", "scale", "friction"});
+  const json& obj = r.required(m, path, "obj");
+  if (!obj.is_string() || obj.get<std::string>().empty())
+    r.fail(path + ".obj", "expected the path of an OBJ file, got " + describe(obj));
+  const Vec3 offset = m.contains("offset") ? r.vec3(m["offset"], path + ".offset") : Vec3::Zero();
+  const double scale = m.contains("scale") ? r.positive(m["scale"], path + ".scale") : 1.0;
+  const double friction = r.friction(m, path);
+  const std::filesystem::path file = scene_dir / obj.get<std::string>();
+  try {
+    return build_mesh_collider(load_obj(file), offset, scale, friction, file.string());
+  } catch (const SceneError& e) {
+    r.fail(path + ".obj", e.what());
+  }
+}
+
+// "wind": {"direction": [x, y, z], "speed": m/s, "turbulence": 0..1, ...};
+// every key optional, defaults in Wind (sim_params.h).
+Wind read_wind(const Reader& r, const json& w) {
+  const std::string path = "wind";
+  r.require_object(w, path);
+  r.reject_unknown_keys(w, path,
+                        {"direction", "speed", "turbulence", "length_scale", "time_scale", "air_density",
+                         "drag_coefficient", "lift_coefficient"});
+  Wind wind;
+  if (w.contains("direction")) {
+    const Vec3 d = r.vec3(w["direction"], "wind.direction");
+    if (!(d.norm() > 1e-12)) r.fail("wind.direction", "expected a non-zero vector, got " + w["direction"].dump());
+    wind.direction = d.normalized();
+  }
+  if (w.contains("speed")) wind.speed = r.number_in(w["speed"], "wind.speed", 0.0, 1000.0, "in [0, 1000] (m/s)");
+  if (w.contains("turbulence"))
+    wind.turbulence = r.number_in(w["turbulence"], "wind.turbulence", 0.0, 1.0, "in [0, 1] (fraction of speed)");
+  if (w.contains("length_scale")) wind.length_scale = r.positive(w["length_scale"], "wind.length_scale");
+  if (w.contains("time_scale")) wind.time_scale = r.positive(w["time_scale"], "wind.time_scale");
+  if (w.contains("air_density"))
+    wind.air_density = r.number_in(w["air_density"], "wind.air_density", 0.0, 1e4, "in [0, 1e4] (kg/m^3)");
+  if (w.contains("drag_coefficient"))
+    wind.drag_coefficient = r.number_in(w["drag_coefficient"], "wind.drag_coefficient", 0.0, 10.0, "in [0, 10]");
+  if (w.contains("lift_coefficient"))
+    wind.lift_coefficient = r.number_in(w["lift_coefficient"], "wind.lift_coefficient", 0.0, 10.0, "in [0, 10]");
+  return wind;
+}
+
 void read_simulation_keys(const Reader& r, const json& root, Scene& scene) {
   SimParams& params = scene.params;
   if (root.contains("frames_per_sec"))
@@ -278,8 +349,8 @@ Scene parse_scene(std::string_view json_text, const std::string& source) {
   }
   if (!root.is_object()) r.fail("", "expected a JSON object at the top level, got " + describe(root));
   r.reject_unknown_keys(root, "",
-                        {"cloth", "sphere", "plane", "frames_per_sec", "simulation_steps", "gravity",
-                         "seed", "self_collision", "description"});
+                        {"cloth", "sphere", "plane", "box", "capsule", "mesh", "frames_per_sec",
+                         "simulation_steps", "gravity", "seed", "self_collision", "description"});
   Scene scene;
   scene.source = source;
   read_cloth(r, r.required(root, "", "cloth"), scene);
@@ -290,6 +361,18 @@ Scene parse_scene(std::string_view json_text, const std::string& source) {
   if (root.contains("plane"))
     for_each_object(r, root["plane"], "plane", [&](const json& o, const std::string& p) {
       scene.colliders.planes.push_back(read_plane(r, o, p));
+    });
+  if (root.contains("box"))
+    for_each_object(r, root["box"], "box", [&](const json& o, const std::string& p) {
+      scene.colliders.boxes.push_back(read_box(r, o, p));
+    });
+  if (root.contains("capsule"))
+    for_each_object(r, root["capsule"], "capsule", [&](const json& o, const std::string& p) {
+      scene.colliders.capsules.push_back(read_capsule(r, o, p));
+    });
+  if (root.contains("mesh"))
+    for_each_object(r, root["mesh"], "mesh", [&](const json& o, const std::string& p) {
+      scene.colliders.meshes.push_back(read_mesh(r, o, p, std::filesystem::path(source).parent_path()));
     });
   read_simulation_keys(r, root, scene);
   if (root.contains("description") && !root["description"].is_string())

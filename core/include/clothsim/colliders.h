@@ -3,11 +3,13 @@
 // of the mass's position and last position; the step applies them in turn.
 #include <vector>
 
+#include "clothsim/box_collider.h"
+#include "clothsim/capsule_collider.h"
+#include "clothsim/collision_response.h"
+#include "clothsim/mesh_collider.h"
 #include "clothsim/vec3.h"
 
 namespace clothsim {
-
-inline constexpr double surface_offset = 1e-4;  // m, SURFACE_OFFSET of the assignment
 
 struct Sphere {
   Vec3 origin{0, 0, 0};
@@ -24,7 +26,12 @@ struct Plane {
 struct Colliders {
   std::vector<Sphere> spheres;
   std::vector<Plane> planes;
-  bool empty() const { return spheres.empty() && planes.empty(); }
+  std::vector<Box> boxes;
+  std::vector<Capsule> capsules;
+  std::vector<MeshCollider> meshes;
+  bool empty() const {
+    return spheres.empty() && planes.empty() && boxes.empty() && capsules.empty() && meshes.empty();
+  }
 };
 
 // A mass at `position` that came from `last_position` this step. When it is
@@ -58,10 +65,13 @@ inline Vec3 collide_plane(const Plane& plane, const Vec3& position, const Vec3& 
   return last_position + (1.0 - plane.friction) * (target - last_position);
 }
 
-// Applies every shape, in the order spheres then planes.
+// Applies every shape, in the order spheres, planes, boxes, capsules, meshes.
 inline Vec3 collide_all(const Colliders& colliders, Vec3 position, const Vec3& last_position) {
   for (const Sphere& s : colliders.spheres) position = collide_sphere(s, position, last_position);
   for (const Plane& p : colliders.planes) position = collide_plane(p, position, last_position);
+  for (const Box& b : colliders.boxes) position = collide_box(b, position, last_position);
+  for (const Capsule& c : colliders.capsules) position = collide_capsule(c, position, last_position);
+  for (const MeshCollider& m : colliders.meshes) position = collide_mesh(m, position, last_position);
   return position;
 }
 
