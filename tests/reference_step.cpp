@@ -5,6 +5,7 @@
 
 #include "clothsim/spatial_hash.h"
 #include "clothsim/step.h"
+#include "clothsim/wind.h"
 
 namespace clothsim::test {
 
@@ -44,8 +45,23 @@ void reference_step(const ClothModel& model, const Colliders& colliders, const S
                     ReferenceState& s, SelfCollisionOrder order) {
   const int n = model.particle_count;
   const double mass = model.point_mass(params), dt = params.dt();
+  // wind: each triangle's aerodynamic force, a third to each of its masses
+  std::vector<Vec3> wind(n, Vec3::Zero());
+  if (params.wind.enabled()) {
+    for (const auto& tri : model.triangles) {
+      const Vec3 p0 = s.position[tri[0]], p1 = s.position[tri[1]], p2 = s.position[tri[2]];
+      const Vec3 l0 = s.last_position[tri[0]], l1 = s.last_position[tri[1]], l2 = s.last_position[tri[2]];
+      const Vec3 centroid = (p0 + p1 + p2) / 3.0;
+      const Vec3 velocity = ((p0 - l0) + (p1 - l1) + (p2 - l2)) / (3.0 * dt);
+      const Vec3 air = wind_velocity(params.wind, centroid, s.time);
+      const Vec3 f = triangle_aerodynamic_force(params.wind, p0, p1, p2, air - velocity);
+      for (int v : tri) wind[v] += f / 3.0;
+    }
+  }
   // forces
   std::vector<Vec3> force(n, mass * params.gravity);
+  if (params.wind.enabled())
+    for (int i = 0; i < n; ++i) force[i] = mass * params.gravity + wind[i];
   for (std::size_t k = 0; k < model.spring_count(); ++k) {
     if (!params.spring_type_enabled(static_cast<int>(model.spring_type[k]))) continue;
     const int a = model.spring_a[k], b = model.spring_b[k];
@@ -71,6 +87,7 @@ void reference_step(const ClothModel& model, const Colliders& colliders, const S
     const int a = model.spring_a[k], b = model.spring_b[k];
     provot_correct(s.position[a], model.pinned[a], s.position[b], model.pinned[b], model.spring_rest_length[k]);
   }
+  s.time += dt;
 }
 
 }  // namespace clothsim::test

@@ -12,6 +12,7 @@ namespace clothsim::test {
 
 struct ReferenceState {
   std::vector<Vec3> position, last_position;
+  double time = 0.0;  // s, advanced by dt per step like ClothState::time (the wind field reads it)
 };
 
 ReferenceState reference_initial_state(const ClothModel& model);

@@ -18,7 +18,9 @@ double max_difference(const ClothState& fast, const test::ReferenceState& ref) {
 
 class AgainstReference : public ::testing::TestWithParam<const char*> {};
 
-// One simulated second (2700 steps) of every seed scene. The library sums each
+// One simulated second (2700 steps) of every seed scene, and of the wind
+// scene (turbulent wind on every triangle: the same wind.h functions, summed
+// per mass in triangle order, as the reference's plain triangle loop). The library sums each
 // mass's forces in the order the flat spring list visits them and compiles
 // without FMA contraction (ISO C++ mode), so on one thread or two it rounds
 // exactly as the reference does: any difference at all is a bug.
@@ -38,7 +40,7 @@ TEST_P(AgainstReference, OneSimulatedSecondAgrees) {
 
 INSTANTIATE_TEST_SUITE_P(SeedScenes, AgainstReference,
                          ::testing::Values("pinned2.json", "pinned4.json", "sphere.json", "plane.json",
-                                           "selfCollision.json"));
+                                           "selfCollision.json", "wind.json"));
 
 TEST(AgainstReference, DisabledSpringTypesAgreeToo) {
   Scene scene = test::shipped_scene("pinned2.json");

@@ -317,6 +317,7 @@ Wind read_wind(const Reader& r, const json& w) {
 
 void read_simulation_keys(const Reader& r, const json& root, Scene& scene) {
   SimParams& params = scene.params;
+  if (root.contains("wind")) params.wind = read_wind(r, root["wind"]);
   if (root.contains("frames_per_sec"))
     params.frames_per_sec = static_cast<int>(r.integer(root["frames_per_sec"], "frames_per_sec", 1, 100000));
   if (root.contains("simulation_steps"))
@@ -350,7 +351,8 @@ Scene parse_scene(std::string_view json_text, const std::string& source) {
   if (!root.is_object()) r.fail("", "expected a JSON object at the top level, got " + describe(root));
   r.reject_unknown_keys(root, "",
                         {"cloth", "sphere", "plane", "box", "capsule", "mesh", "frames_per_sec",
-                         "simulation_steps", "gravity", "seed", "self_collision", "description"});
+                         "simulation_steps", "gravity",
+                         "seed", "self_collision", "wind", "description"});
   Scene scene;
   scene.source = source;
   read_cloth(r, r.required(root, "", "cloth"), scene);

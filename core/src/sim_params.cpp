@@ -25,6 +25,18 @@ void SimParams::validate() const {
   require(frames_per_sec >= 1, "frames_per_sec must be >= 1");
   require(simulation_steps >= 1, "simulation_steps must be >= 1");
   require(gravity.allFinite(), "gravity must be finite");
+  require(wind.direction.allFinite() && std::abs(wind.direction.norm() - 1.0) < 1e-9,
+          "wind.direction must be a unit vector");
+  require(std::isfinite(wind.speed) && wind.speed >= 0 && wind.speed <= 1000, "wind.speed must be in [0, 1000] m/s");
+  require(std::isfinite(wind.turbulence) && wind.turbulence >= 0 && wind.turbulence <= 1,
+          "wind.turbulence must be in [0, 1]");
+  require(std::isfinite(wind.length_scale) && wind.length_scale > 0, "wind.length_scale must be a finite number > 0");
+  require(std::isfinite(wind.time_scale) && wind.time_scale > 0, "wind.time_scale must be a finite number > 0");
+  require(std::isfinite(wind.air_density) && wind.air_density >= 0, "wind.air_density must be a finite number >= 0");
+  require(std::isfinite(wind.drag_coefficient) && wind.drag_coefficient >= 0 && wind.drag_coefficient <= 10,
+          "wind.drag_coefficient must be in [0, 10]");
+  require(std::isfinite(wind.lift_coefficient) && wind.lift_coefficient >= 0 && wind.lift_coefficient <= 10,
+          "wind.lift_coefficient must be in [0, 10]");
 }
 
 }  // namespace clothsim

@@ -12,6 +12,8 @@
 #include <cstdio>
 #include <string>
 
+#include "clothsim/wind.h"
+
 namespace clothsim {
 namespace {
 
@@ -71,6 +73,39 @@ void spring_forces(const ClothModel& model, const SimParams& params, const Cloth
   }
 }
 
+// Aerodynamic force of each triangle in [begin, end) (wind.h), a third of it
+// stored per triangle: air velocity at the centroid at the step's start time,
+// triangle velocity the mean of its masses' (x - last) / dt.
+void wind_triangle_forces(const ClothModel& model, const SimParams& params, const ClothState& state,
+                          StepWorkspace& ws, Range tris) {
+  const double dt = params.dt();
+  for (int t = tris.begin; t < tris.end; ++t) {
+    const auto& tri = model.triangles[t];
+    const Vec3 p0 = state.get(tri[0]), p1 = state.get(tri[1]), p2 = state.get(tri[2]);
+    const Vec3 l0 = state.get_last(tri[0]), l1 = state.get_last(tri[1]), l2 = state.get_last(tri[2]);
+    const Vec3 centroid = (p0 + p1 + p2) / 3.0;
+    const Vec3 velocity = ((p0 - l0) + (p1 - l1) + (p2 - l2)) / (3.0 * dt);
+    const Vec3 air = wind_velocity(params.wind, centroid, state.time);
+    const Vec3 third = triangle_aerodynamic_force(params.wind, p0, p1, p2, air - velocity) / 3.0;
+    for (int axis = 0; axis < 3; ++axis) ws.triangle_wind_force[axis][t] = third[axis];
+  }
+}
+
+// Each mass in r sums the thirds of its triangles, in increasing triangle order.
+void gather_wind_forces(StepWorkspace& ws, Range r) {
+  const int* start = ws.vertex_triangle_start.data();
+  const int* around = ws.vertex_triangles.data();
+  for (int axis = 0; axis < 3; ++axis) {
+    const double* __restrict tri = ws.triangle_wind_force[axis].data();
+    double* __restrict out = ws.wind_force[axis].data();
+    for (int p = r.begin; p < r.end; ++p) {
+      double sum = 0.0;
+      for (int k = start[p]; k < start[p + 1]; ++k) sum += tri[around[k]];
+      out[p] = sum;
+    }
+  }
+}
+
 // Damped Verlet over [begin, end), written into last_position (swapped after):
 // x(t+dt) = x(t) + (1 - d/100) (x(t) - x(t-dt)) + F/m dt^2; pinned masses stay.
 void verlet(const ClothModel& model, const SimParams& params, ClothState& state, StepWorkspace& ws, Range r) {
@@ -90,6 +125,8 @@ void verlet(const ClothModel& model, const SimParams& params, ClothState& state,
       fam_offset[families++] = fam.offset;
     }
     const double external = mass * params.gravity[axis];  // N, F = m a
+    // wind adds its force only when on: with it off the sums are the same as without it
+    const double* __restrict wind = params.wind.enabled() ? ws.wind_force[axis].data() : nullptr;
     const double* __restrict cur = state.position[axis].data();
     double* __restrict next = state.last_position[axis].data();
     // In blocks that stay in L1, so each loop below is a plain vectorised sweep.
@@ -97,7 +134,10 @@ void verlet(const ClothModel& model, const SimParams& params, ClothState& state,
     for (int start = r.begin; start < r.end; start += block) {
       const int len = std::min(block, r.end - start);
       double force[block];
-      for (int q = 0; q < len; ++q) force[q] = external;
+      if (wind)
+        for (int q = 0; q < len; ++q) force[q] = external + wind[start + q];
+      else
+        for (int q = 0; q < len; ++q) force[q] = external;
       // as end a of each family's spring at slot p, then end b of the one at p + offset:
       // the order the flat spring list visits them, so sums round the same way
       for (int k = 0; k < families; ++k) {
@@ -203,11 +243,31 @@ StepWorkspace::StepWorkspace(const ClothModel& model) {
   for (auto& axis : push_sum) axis.assign(model.particle_count, 0.0);
   push_count.assign(model.particle_count, 0);
   hash.reserve(model.particle_count);
+  // wind: per-triangle thirds, per-mass sums, and the triangles around each mass
+  const int tris = static_cast<int>(model.triangles.size());
+  for (auto& axis : triangle_wind_force) axis.assign(tris, 0.0);
+  for (auto& axis : wind_force) axis.assign(model.particle_count, 0.0);
+  vertex_triangle_start.assign(model.particle_count + 1, 0);
+  for (const auto& tri : model.triangles)
+    for (int v : tri) ++vertex_triangle_start[v + 1];
+  for (int i = 0; i < model.particle_count; ++i) vertex_triangle_start[i + 1] += vertex_triangle_start[i];
+  vertex_triangles.assign(vertex_triangle_start.back(), 0);
+  std::vector<int> fill(vertex_triangle_start.begin(), vertex_triangle_start.end() - 1);
+  for (int t = 0; t < tris; ++t)
+    for (int v : model.triangles[t]) vertex_triangles[fill[v]++] = t;
 }
+
 
 void accumulate_spring_forces(const ClothModel& model, const SimParams& params, const ClothState& state,
                               StepWorkspace& ws) {
   spring_forces(model, params, state, ws, {0, model.particle_count});
+}
+
+void accumulate_wind_forces(const ClothModel& model, const SimParams& params, const ClothState& state,
+                            StepWorkspace& ws) {
+  if (!params.wind.enabled()) return;
+  wind_triangle_forces(model, params, state, ws, {0, static_cast<int>(model.triangles.size())});
+  gather_wind_forces(ws, {0, model.particle_count});
 }
 
 void integrate_verlet(const ClothModel& model, const SimParams& params, ClothState& state, StepWorkspace& ws) {
@@ -310,6 +370,8 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
                     ClothState& state, StepWorkspace& ws, int steps) {
   const int n = model.particle_count;
   const bool self_collision = params.self_collision != SelfCollisionMode::off;
+  const bool wind = params.wind.enabled();
+  const int triangle_count = static_cast<int>(model.triangles.size());
   const Vec3 box = model.hash_box_size();
   StepProfile& prof = ws.profile;
   const int threads = n >= parallel_threshold ? (ws.threads > 0 ? ws.threads : omp_get_max_threads()) : 1;
@@ -318,6 +380,7 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
     const int t = omp_get_thread_num(), team = omp_get_num_threads();
     const Range mine = share(n, t, team);
     const Range my_buckets = share(ws.hash.bucket_count(), t, team);
+    const Range my_triangles = share(triangle_count, t, team);
     Clock::time_point mark = Clock::now();  // the master's clock is the one that counts
     // Waits for every thread, then the master books the time since its last mark.
     auto sync = [&](double& slot) {
@@ -326,7 +389,12 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
       slot += seconds_since(mark);
     };
     for (int s = 0; s < steps; ++s) {
-      // forces: external and springs
+      // forces: wind (skipped entirely when off), external and springs
+      if (wind) {
+        wind_triangle_forces(model, params, state, ws, my_triangles);
+#pragma omp barrier
+        gather_wind_forces(ws, mine);
+      }
       spring_forces(model, params, state, ws, mine);
       sync(prof.forces);
       // damped Verlet: new position, last position

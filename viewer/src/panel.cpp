@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <system_error>
 
 #include "clothsim/errors.h"
@@ -116,6 +117,30 @@ void Panel::draw_parameters(SimSession& session) {
     edited.self_collision = self_collision ? SelfCollisionMode::point : SelfCollisionMode::off;
     changed = true;
   }
+
+  ImGui::Separator();
+  ImGui::TextUnformatted("Wind (docs/wind.md)");
+  // direction as an angle around the vertical axis and one above the horizon:
+  // always a unit vector, so validate() never refuses it
+  Wind& wind = edited.wind;
+  const double rad_to_deg = 180.0 / 3.14159265358979323846;
+  double heading = std::atan2(wind.direction.z(), wind.direction.x()) * rad_to_deg;
+  double elevation = std::asin(std::clamp(wind.direction.y(), -1.0, 1.0)) * rad_to_deg;
+  const double heading_min = -180.0, heading_max = 180.0, elevation_min = -90.0, elevation_max = 90.0;
+  bool turned = ImGui::SliderScalar("Direction (deg)", ImGuiDataType_Double, &heading, &heading_min, &heading_max,
+                                    "%.0f around y");
+  turned |= ImGui::SliderScalar("Elevation (deg)", ImGuiDataType_Double, &elevation, &elevation_min,
+                                &elevation_max, "%.0f");
+  if (turned) {
+    const double h = heading / rad_to_deg, e = elevation / rad_to_deg;
+    wind.direction = Vec3(std::cos(e) * std::cos(h), std::sin(e), std::cos(e) * std::sin(h)).normalized();
+    changed = true;
+  }
+  const double speed_min = 0.0, speed_max = 30.0, turbulence_min = 0.0, turbulence_max = 1.0;
+  changed |= ImGui::SliderScalar("Wind speed (m/s)", ImGuiDataType_Double, &wind.speed, &speed_min, &speed_max,
+                                 "%.1f");
+  changed |= ImGui::SliderScalar("Turbulence", ImGuiDataType_Double, &wind.turbulence, &turbulence_min,
+                                 &turbulence_max, "%.2f");
 
   if (changed) {
     // an invalid value is refused and the last valid parameters stay

@@ -11,6 +11,21 @@ enum class SelfCollisionMode : std::uint8_t {
   point = 1,  // the assignment's same-box point test (Part 4)
 };
 
+// The air the cloth moves through (docs/wind.md). A mean flow
+// speed * direction plus turbulence: smooth gusts carried along by the mean
+// flow. speed == 0 switches the wind stage off entirely.
+struct Wind {
+  Vec3 direction{1.0, 0.0, 0.0};   // unit vector, where the air goes
+  double speed = 0.0;              // m/s, of the mean flow
+  double turbulence = 0.0;         // 0..1, gust amplitude per axis as a fraction of speed
+  double length_scale = 0.5;       // m, size of a gust
+  double time_scale = 1.0;         // s, how long a gust keeps its shape
+  double air_density = 1.2;        // kg/m^3, air at sea level and 20 C
+  double drag_coefficient = 1.0;   // C_d, flat plate across the flow
+  double lift_coefficient = 0.5;   // C_l
+  bool enabled() const { return speed > 0.0; }
+};
+
 struct SimParams {
   bool enable_structural = true;
   bool enable_shearing = true;
@@ -22,6 +37,7 @@ struct SimParams {
   int simulation_steps = 30;       // time steps per frame
   Vec3 gravity{0.0, -9.8, 0.0};    // m/s^2
   SelfCollisionMode self_collision = SelfCollisionMode::point;
+  Wind wind;
 
   // dt = 1 / frames_per_sec / simulation_steps (seconds).
   double dt() const { return 1.0 / frames_per_sec / simulation_steps; }

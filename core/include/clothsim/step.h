@@ -25,6 +25,11 @@ struct StepProfile {
 struct StepWorkspace {
   explicit StepWorkspace(const ClothModel& model);
   std::array<Coords, spring_family_count> family_force;  // N, force on slot a of each family
+  Coords triangle_wind_force;      // N, a third of each triangle's aerodynamic force
+  Coords wind_force;               // N, on each mass: the thirds of the triangles around it
+  // The triangles around each mass, in increasing order: mass i's are
+  // vertex_triangles[vertex_triangle_start[i] .. vertex_triangle_start[i + 1]).
+  std::vector<int> vertex_triangle_start, vertex_triangles;
   Coords push_sum;                 // m, self-collision pushes summed per hash entry slot
   std::vector<int> push_count;     // pushes per hash entry slot
   SpatialHash hash;
@@ -40,7 +45,7 @@ struct Instability {
   std::string reason;
 };
 
-// Advances `state` by params.dt(): spring and external forces, damped Verlet,
+// Advances `state` by params.dt(): spring, wind and external forces, damped Verlet,
 // self-collision, collisions with shapes, then the Provot constraint.
 void step(const ClothModel& model, const Colliders& colliders, const SimParams& params,
           ClothState& state, StepWorkspace& workspace);
@@ -54,6 +59,10 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
 // tests and benchmarks.
 void accumulate_spring_forces(const ClothModel& model, const SimParams& params,
                               const ClothState& state, StepWorkspace& ws);
+// Fills ws.wind_force (docs/wind.md); integrate_verlet adds it to the external
+// force when params.wind.enabled(). Call it before integrate_verlet then.
+void accumulate_wind_forces(const ClothModel& model, const SimParams& params, const ClothState& state,
+                            StepWorkspace& ws);
 void integrate_verlet(const ClothModel& model, const SimParams& params, ClothState& state,
                       StepWorkspace& ws);
 void self_collide(const ClothModel& model, const SimParams& params, ClothState& state,
