@@ -147,3 +147,50 @@ TEST(MeshBuffers, SphereMatrixPlacesTheUnitSphere) {
 TEST(MeshBuffers, ClothSizeIsTheLargerSide) {
   EXPECT_DOUBLE_EQ(cloth_size(small_cloth()), 2.0);
 }
+
+namespace {
+// Positions and normals of a MeshData, vertex by vertex.
+std::vector<std::pair<Vec3, Vec3>> vertices_of(const MeshData& m) {
+  std::vector<std::pair<Vec3, Vec3>> out;
+  for (std::size_t k = 0; k + floats_per_vertex <= m.vertices.size(); k += floats_per_vertex)
+    out.push_back({Vec3(m.vertices[k], m.vertices[k + 1], m.vertices[k + 2]),
+                   Vec3(m.vertices[k + 3], m.vertices[k + 4], m.vertices[k + 5])});
+  return out;
+}
+}  // namespace
+
+TEST(MeshBuffers, BoxMeshLiesOnTheOrientedBox) {
+  const Box box{{1, 2, 3}, {0.5, 0.25, 1.0}, rotation_from_degrees({10, 30, 0}), 0.0};
+  const MeshData m = make_box_mesh(box);
+  EXPECT_EQ(m.triangles.size(), 36u);
+  const auto v = vertices_of(m);
+  ASSERT_EQ(v.size(), 24u);
+  for (const auto& [p, n] : v) {
+    const Vec3 local = box.rotation.transpose() * (p - box.center);
+    EXPECT_NEAR((box.half_extents - local.cwiseAbs()).minCoeff(), 0.0, 1e-6);  // on a face
+    EXPECT_LE((local.cwiseAbs() - box.half_extents).maxCoeff(), 1e-6);         // within the others
+    EXPECT_NEAR(n.norm(), 1.0, 1e-6);
+    EXPECT_GT((p - box.center).dot(n), 0.0);  // outward
+  }
+}
+
+TEST(MeshBuffers, CapsuleMeshIsRadiusFromTheAxis) {
+  const Capsule c{{0, 0, 0}, {1, 1, 0}, 0.2, 0.0};
+  const MeshData m = make_capsule_mesh(c, 16, 6);
+  for (const auto& [p, n] : vertices_of(m)) {
+    const Vec3 q = closest_on_segment(c.a, c.b, p);
+    EXPECT_NEAR((p - q).norm(), 0.2, 1e-6);
+    EXPECT_NEAR((p - q).normalized().dot(n), 1.0, 1e-5);
+  }
+  for (std::uint32_t i : m.triangles) EXPECT_LT(i, m.vertices.size() / floats_per_vertex);
+}
+
+TEST(MeshBuffers, ColliderMeshHasOneFlatTrianglePerFace) {
+  const char* cube = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                     "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 4 8 7 3\nf 1 5 8 4\nf 2 3 7 6\n";
+  const MeshCollider mesh = build_mesh_collider(parse_obj(cube, "cube.obj"), Vec3::Zero(), 1.0, 0.0, "cube.obj");
+  const MeshData m = make_collider_mesh(mesh);
+  EXPECT_EQ(m.triangles.size(), 36u);
+  EXPECT_EQ(m.lines.size(), 72u);
+  for (const auto& [p, n] : vertices_of(m)) EXPECT_GT((p - Vec3(0.5, 0.5, 0.5)).dot(n), 0.0);
+}

@@ -113,6 +113,80 @@ MeshData make_plane_mesh(const Plane& plane, const Vec3& centre, double half_siz
   return m;
 }
 
+MeshData make_box_mesh(const Box& shape, double inset) {
+  Box box = shape;
+  for (int k = 0; k < 3; ++k) box.half_extents[k] = std::max(box.half_extents[k] - inset, 0.5 * box.half_extents[k]);
+  MeshData m;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double sign : {-1.0, 1.0}) {
+      // the face's two in-plane axes, ordered so (u x v) points along the normal
+      const int ua = (axis + 1) % 3, va = (axis + 2) % 3;
+      const Vec3 n = sign * box.rotation.col(axis);
+      const auto first = static_cast<std::uint32_t>(m.vertices.size() / floats_per_vertex);
+      const double corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+      for (const auto& c : corners) {
+        Vec3 local = Vec3::Zero();
+        local[axis] = sign * box.half_extents[axis];
+        local[ua] = c[0] * box.half_extents[ua];
+        local[va] = sign * c[1] * box.half_extents[va];
+        push_vertex(m.vertices, box.center + box.rotation * local, n);
+      }
+      m.triangles.insert(m.triangles.end(), {first, first + 1, first + 2, first, first + 2, first + 3});
+      // the outline of each face (an edge shared by two faces is drawn twice)
+      m.lines.insert(m.lines.end(), {first, first + 1, first + 1, first + 2, first + 2, first + 3, first + 3, first});
+    }
+  }
+  return m;
+}
+
+MeshData make_capsule_mesh(const Capsule& shape, int slices, int stacks, double inset) {
+  Capsule capsule = shape;
+  capsule.radius = std::max(capsule.radius - inset, 0.5 * capsule.radius);
+  slices = std::max(slices, 3);
+  stacks = std::max(stacks, 1);
+  MeshData m;
+  Vec3 axis = capsule.b - capsule.a;
+  const double length = axis.norm();
+  axis = length > 0 ? Vec3(axis / length) : Vec3(0, 1, 0);
+  const Vec3 u = axis.unitOrthogonal(), v = axis.cross(u);
+  // rings from the pole beyond a (theta = 0) to the pole beyond b (theta = pi):
+  // stacks + 1 rings around a, then stacks + 1 around b (the cylinder joins them)
+  const int rings = 2 * (stacks + 1);
+  for (int r = 0; r < rings; ++r) {
+    const bool at_b = r > stacks;
+    const double theta = 0.5 * pi * (at_b ? 1.0 + double(r - stacks - 1) / stacks : double(r) / stacks);
+    const Vec3 centre = at_b ? capsule.b : capsule.a;
+    for (int j = 0; j <= slices; ++j) {
+      const double phi = 2 * pi * j / slices;
+      const Vec3 n = -std::cos(theta) * axis + std::sin(theta) * (std::cos(phi) * u + std::sin(phi) * v);
+      push_vertex(m.vertices, centre + capsule.radius * n, n);
+    }
+  }
+  auto at = [slices](int r, int j) { return static_cast<std::uint32_t>(r * (slices + 1) + j); };
+  for (int r = 0; r + 1 < rings; ++r)
+    for (int j = 0; j < slices; ++j) {
+      m.triangles.insert(m.triangles.end(), {at(r, j), at(r + 1, j), at(r + 1, j + 1)});
+      m.triangles.insert(m.triangles.end(), {at(r, j), at(r + 1, j + 1), at(r, j + 1)});
+      m.lines.insert(m.lines.end(), {at(r, j), at(r + 1, j)});
+      if (r > 0) m.lines.insert(m.lines.end(), {at(r, j), at(r, j + 1)});
+    }
+  return m;
+}
+
+MeshData make_collider_mesh(const MeshCollider& mesh, double inset) {
+  MeshData m;
+  m.vertices.reserve(mesh.triangles.size() * 3 * floats_per_vertex);
+  for (const MeshTriangle& t : mesh.triangles) {
+    const auto first = static_cast<std::uint32_t>(m.vertices.size() / floats_per_vertex);
+    const Vec3* corner[3] = {&t.a, &t.b, &t.c};
+    for (int k = 0; k < 3; ++k)  // moved in along the vertex pseudonormal
+      push_vertex(m.vertices, *corner[k] - inset * mesh.vertex_normal[t.vertex[k]].normalized(), t.normal);
+    m.triangles.insert(m.triangles.end(), {first, first + 1, first + 2});
+    m.lines.insert(m.lines.end(), {first, first + 1, first + 1, first + 2, first + 2, first});
+  }
+  return m;
+}
+
 std::array<float, 16> sphere_model_matrix(const Sphere& sphere) {
   // the original draws the sphere slightly smaller (0.92 r) so the cloth resting on it is
   // not hidden inside it; column-major scale then translate

@@ -125,6 +125,17 @@ void Renderer::set_scene(const ClothModel& model, const Colliders& colliders, co
     planes_.push_back(std::make_unique<GpuMesh>());
     planes_.back()->set(make_plane_mesh(plane, centre, 1.5 * size, 12));
   }
+  // boxes, capsules and meshes: one world-space mesh each
+  shapes_.clear();
+  auto add_shape = [this](const MeshData& mesh) {
+    shapes_.push_back(std::make_unique<GpuMesh>());
+    shapes_.back()->set(mesh);
+  };
+  // drawn half a cloth thickness inside, where the cloth's mid-surface would rest
+  const double inset = 0.5 * model.thickness;
+  for (const Box& box : colliders.boxes) add_shape(make_box_mesh(box, inset));
+  for (const Capsule& capsule : colliders.capsules) add_shape(make_capsule_mesh(capsule, 40, 12, inset));
+  for (const MeshCollider& mesh : colliders.meshes) add_shape(make_collider_mesh(mesh, inset));
   // a light above, in front of and to the right of the cloth
   light_position_ = centre + size * Vec3(1.0, 2.5, 2.0);
 }
@@ -163,6 +174,7 @@ void Renderer::draw(const OrbitCamera& camera, const SimParams& params, const Ap
     }
     p.set_vec3("u_color", collider_line_color[0], collider_line_color[1], collider_line_color[2]);
     for (const auto& plane : planes_) plane->draw_lines();
+    for (const auto& shape : shapes_) shape->draw_lines();
     for (const Sphere& s : spheres_) {
       p.set("u_model", sphere_model_matrix(s).data());
       sphere_.draw_lines();
@@ -188,10 +200,11 @@ void Renderer::draw(const OrbitCamera& camera, const SimParams& params, const Ap
     sphere_.draw_triangles();
   }
   p.set("u_model", identity.data());
-  // planes pushed back in depth: the cloth rests only 0.1 mm above them
+  // planes and shapes pushed back in depth: the cloth rests only 0.1 mm above them
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1.0f, 1.0f);
   for (const auto& plane : planes_) plane->draw_triangles();
+  for (const auto& shape : shapes_) shape->draw_triangles();
   glDisable(GL_POLYGON_OFFSET_FILL);
 }
 

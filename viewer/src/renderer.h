@@ -56,6 +56,7 @@ class Renderer {
   std::unique_ptr<ShaderProgram> wireframe_, normals_, shaded_;
   GpuMesh cloth_, sphere_;
   std::vector<std::unique_ptr<GpuMesh>> planes_;
+  std::vector<std::unique_ptr<GpuMesh>> shapes_;  // boxes, capsules, meshes, in world space
   std::vector<Sphere> spheres_;
   WireframeIndices wireframe_indices_;
   std::vector<Vec3> normals_scratch_;

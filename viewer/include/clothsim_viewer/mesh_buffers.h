@@ -54,6 +54,19 @@ MeshData make_sphere_mesh(int stacks, int slices);
 // `centre` onto it, split into grid x grid cells (lines along the cell edges).
 MeshData make_plane_mesh(const Plane& plane, const Vec3& centre, double half_size, int grid);
 
+// Shapes are drawn `inset` (m) inside their surface: the renderer passes half
+// the cloth's thickness, so the cloth, which rests on the real surface, is
+// not cut by the shape between its masses (the sphere's 0.92 r, for shapes).
+// The oriented box in world space: 4 vertices per face with the face's normal,
+// 12 triangles, its 12 edges as lines.
+MeshData make_box_mesh(const Box& box, double inset = 0.0);
+// The capsule in world space: a cylinder of `slices` segments around a-b and two
+// hemispheres of `stacks` bands each, normals pointing away from the axis.
+MeshData make_capsule_mesh(const Capsule& capsule, int slices, int stacks, double inset = 0.0);
+// The collider's triangles in world space, flat-shaded (3 vertices per
+// triangle, its face normal), each triangle's edges as lines.
+MeshData make_collider_mesh(const MeshCollider& mesh, double inset = 0.0);
+
 // Model matrix (column-major 4x4 floats) placing the unit sphere mesh on `sphere`.
 std::array<float, 16> sphere_model_matrix(const Sphere& sphere);
 
