@@ -1,6 +1,8 @@
 // Wind (wind.h, the wind stage of step.cpp, the "wind" scene key): the force
 // on one triangle by hand, the field's smoothness and determinism, zero wind
 // is no wind bit for bit, and a pinned cloth in steady wind leans downwind.
+#include "clothsim/wind.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +12,6 @@
 #include "clothsim/errors.h"
 #include "clothsim/scene.h"
 #include "clothsim/step.h"
-#include "clothsim/wind.h"
 #include "test_support.h"
 
 namespace clothsim {
@@ -33,7 +34,8 @@ TEST(WindForce, ObliqueFlowDragAndLiftByHand) {
   Wind w;
   const Vec3 v(0, 6, 8);  // |v| = 10, v.n = 8 (cos = 0.8, sin = 0.6)
   // drag 1/2 rho C_d A |v.n| v = 0.5 * 1.2 * 1 * 0.5 * 8 * (0, 6, 8) = 2.4 (0, 6, 8) = (0, 14.4, 19.2)
-  // lift 1/2 rho C_l A (v.n)/|v| ((v.n) v - |v|^2 n) = 0.5 * 1.2 * 0.5 * 0.5 * 0.8 * ((0, 48, 64) - (0, 0, 100))
+  // lift 1/2 rho C_l A (v.n)/|v| ((v.n) v - |v|^2 n) = 0.5 * 1.2 * 0.5 * 0.5 * 0.8 * ((0, 48, 64) - (0, 0,
+  // 100))
   //      = 0.12 (0, 48, -36) = (0, 5.76, -4.32), across the flow: 6 * 5.76 - 8 * 4.32 = 0
   Wind drag_only = w, lift_only = w;
   drag_only.lift_coefficient = 0;
@@ -52,14 +54,16 @@ TEST(WindForce, ScalesWithAreaDensityAndCoefficients) {
   w.air_density = 2.4;
   w.drag_coefficient = 2.0;
   // twice the size in each direction: area 2; F = 0.5 * 2.4 * 2 * 2 * 100 = 480 N
-  expect_vec_near(triangle_aerodynamic_force(w, 2 * p0, 2 * p1, 2 * p2, Vec3(0, 0, -10)), Vec3(0, 0, -480), 1e-9);
+  expect_vec_near(triangle_aerodynamic_force(w, 2 * p0, 2 * p1, 2 * p2, Vec3(0, 0, -10)), Vec3(0, 0, -480),
+                  1e-9);
 }
 
 TEST(WindForce, TwoSidedZeroInPlaneAndOnDegenerateTriangles) {
   Wind w;
   const Vec3 v(3, -2, 5);
   // the winding (and so the sign of the normal) does not matter
-  const Vec3 a = triangle_aerodynamic_force(w, p0, p1, p2, v), b = triangle_aerodynamic_force(w, p0, p2, p1, v);
+  const Vec3 a = triangle_aerodynamic_force(w, p0, p1, p2, v),
+             b = triangle_aerodynamic_force(w, p0, p2, p1, v);
   expect_vec_near(a, b, 1e-12);
   // flow along the surface, no flow, no area: no force
   EXPECT_EQ(triangle_aerodynamic_force(w, p0, p1, p2, Vec3(4, -1, 0)), Vec3::Zero());
@@ -134,7 +138,8 @@ constexpr const char* hanging_cloth = R"({
 
 Scene hanging(int side, const std::string& wind_json) {
   std::string pins;
-  for (int x = 0; x < side; ++x) pins += (x ? ", [" : "[") + std::to_string(x) + ", " + std::to_string(side - 1) + "]";
+  for (int x = 0; x < side; ++x)
+    pins += (x ? ", [" : "[") + std::to_string(x) + ", " + std::to_string(side - 1) + "]";
   char text[4096];
   std::snprintf(text, sizeof text, hanging_cloth, side, side, pins.c_str(), wind_json.c_str());
   return parse_scene(text, "inline hanging cloth");
@@ -178,9 +183,10 @@ TEST(WindStep, PinnedClothInSteadyWindSettlesTiltedDownwind) {
   const ClothState blown_earlier = run(windy, 1.9, 1, model);
   const Vec3 shift = centroid(blown) - centroid(calm);
   const Vec3 drift = centroid(blown) - centroid(blown_earlier);
-  std::printf("steady 12 m/s wind, 2 s: centroid moved %.4f m downwind, %.4f m up, %.4f m sideways; "
-              "last 0.1 s %.2e m\n",
-              shift.z(), shift.y(), shift.x(), drift.norm());
+  std::printf(
+      "steady 12 m/s wind, 2 s: centroid moved %.4f m downwind, %.4f m up, %.4f m sideways; "
+      "last 0.1 s %.2e m\n",
+      shift.z(), shift.y(), shift.x(), drift.norm());
   EXPECT_FALSE(check_stability(model, blown).unstable);
   // downwind by a clear amount (measured 0.255 m), up as it swings back (0.071 m), not sideways
   EXPECT_GT(shift.z(), 0.22);
@@ -303,7 +309,8 @@ TEST(WindParams, ValidateNamesTheField) {
   EXPECT_NE(refused([](Wind& w) { w.direction = Vec3(1, 1, 0); }).find("wind.direction"), std::string::npos);
   EXPECT_NE(refused([](Wind& w) { w.turbulence = 2; }).find("wind.turbulence"), std::string::npos);
   EXPECT_NE(refused([](Wind& w) { w.time_scale = 0; }).find("wind.time_scale"), std::string::npos);
-  EXPECT_NE(refused([](Wind& w) { w.drag_coefficient = NAN; }).find("wind.drag_coefficient"), std::string::npos);
+  EXPECT_NE(refused([](Wind& w) { w.drag_coefficient = NAN; }).find("wind.drag_coefficient"),
+            std::string::npos);
   EXPECT_EQ(refused([](Wind&) {}), "");
 }
 

@@ -351,8 +351,7 @@ Scene parse_scene(std::string_view json_text, const std::string& source) {
   if (!root.is_object()) r.fail("", "expected a JSON object at the top level, got " + describe(root));
   r.reject_unknown_keys(root, "",
                         {"cloth", "sphere", "plane", "box", "capsule", "mesh", "frames_per_sec",
-                         "simulation_steps", "gravity",
-                         "seed", "self_collision", "wind", "description"});
+                         "simulation_steps", "gravity", "seed", "self_collision", "wind", "description"});
   Scene scene;
   scene.source = source;
   read_cloth(r, r.required(root, "", "cloth"), scene);

@@ -38,7 +38,8 @@ Vec3 wind_velocity(const Wind& wind, const Vec3& point, double time) {
     double sum = 0.0;
     for (int i = 0; i < 3; ++i) {
       const Wave& w = waves[axis][i];
-      sum += amplitude[i] * wind_wave(w.kx * xi.x() + w.ky * xi.y() + w.kz * xi.z() + w.omega * tau + w.phase);
+      sum +=
+          amplitude[i] * wind_wave(w.kx * xi.x() + w.ky * xi.y() + w.kz * xi.z() + w.omega * tau + w.phase);
     }
     g[axis] = sum;
   }
