@@ -41,13 +41,16 @@ CellKey cell_key(double x, double y, double z, const Vec3& box_size) {
 std::uint32_t SpatialHash::bucket(CellKey key) const { return static_cast<std::uint32_t>(mix(key)) & mask_; }
 
 void SpatialHash::reserve(int particle_count) {
-  // Twice as many buckets as masses keeps most buckets to one box.
-  const std::uint32_t buckets = std::bit_ceil(static_cast<std::uint32_t>(std::max(2 * particle_count, 2)));
+  // At least as many buckets as masses: a box holds about nine masses of a
+  // flat cloth, so buckets outnumber boxes and few buckets hold two boxes.
+  const std::uint32_t buckets = std::bit_ceil(static_cast<std::uint32_t>(std::max(particle_count, 2)));
   mask_ = buckets - 1;
   key_.assign(particle_count, 0);
   bucket_of_.assign(particle_count, 0);
   entries_.assign(particle_count, 0);
   cell_start_.assign(buckets + 1, 0);
+  for (auto& axis : sorted_position_) axis.assign(particle_count, 0.0);
+  sorted_key_.assign(particle_count, 0);
 }
 
 namespace {
@@ -67,7 +70,7 @@ void SpatialHash::compute_keys(const Coords& position, const Vec3& box_size, int
                    box_size.z(), mask_, key_.data(), bucket_of_.data(), begin, end);
 }
 
-void SpatialHash::sort_by_bucket() {
+void SpatialHash::sort_by_bucket(const Coords& position) {
   const int n = static_cast<int>(key_.size());
   std::fill(cell_start_.begin(), cell_start_.end(), 0);
   // count masses per bucket (shifted by one so the prefix sum gives ends)
@@ -78,11 +81,17 @@ void SpatialHash::sort_by_bucket() {
   // cell_start_[b + 1] now holds bucket b's start; shift back to [b]
   for (std::size_t b = 0; b + 1 < cell_start_.size(); ++b) cell_start_[b] = cell_start_[b + 1];
   cell_start_.back() = n;
+  // gather positions and keys into bucket order
+  for (int e = 0; e < n; ++e) {
+    const int i = entries_[e];
+    for (int axis = 0; axis < 3; ++axis) sorted_position_[axis][e] = position[axis][i];
+    sorted_key_[e] = key_[i];
+  }
 }
 
 void SpatialHash::build(const Coords& position, const Vec3& box_size) {
   compute_keys(position, box_size, 0, static_cast<int>(key_.size()));
-  sort_by_bucket();
+  sort_by_bucket(position);
 }
 
 }  // namespace clothsim

@@ -185,9 +185,11 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
                           StepWorkspace& ws, Range buckets) {
   const SpatialHash& hash = ws.hash;
   const int* entries = hash.entries().data();
-  double* __restrict x = state.position[0].data();
-  double* __restrict y = state.position[1].data();
-  double* __restrict z = state.position[2].data();
+  const CellKey* key = hash.sorted_key().data();
+  // positions at build time, in bucket order: a bucket's masses are contiguous
+  const double* __restrict px = hash.sorted_position()[0].data();
+  const double* __restrict py = hash.sorted_position()[1].data();
+  const double* __restrict pz = hash.sorted_position()[2].data();
   double* __restrict sx = ws.push_sum[0].data();
   double* __restrict sy = ws.push_sum[1].data();
   double* __restrict sz = ws.push_sum[2].data();
@@ -200,16 +202,13 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
     if (last - first < 2) continue;
     for (int e = first; e < last; ++e) sx[e] = sy[e] = sz[e] = count[e] = 0;
     for (int e = first; e < last; ++e) {
-      const int i = entries[e];
-      const CellKey key = hash.key_of(i);
       for (int g = e + 1; g < last; ++g) {
-        const int j = entries[g];
-        if (hash.key_of(j) != key) continue;
-        const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+        if (key[g] != key[e]) continue;
+        const double dx = px[e] - px[g], dy = py[e] - py[g], dz = pz[e] - pz[g];
         const double dist2 = dx * dx + dy * dy + dz * dz;
         if (dist2 >= min_dist2 || dist2 == 0.0) continue;
         const double dist = std::sqrt(dist2);
-        const double k = (min_dist - dist) / dist;  // push on i: (pi - pj) k; on j: the opposite
+        const double k = (min_dist - dist) / dist;  // push on e: (pe - pg) k; on g: the opposite
         sx[e] += dx * k, sy[e] += dy * k, sz[e] += dz * k, ++count[e];
         sx[g] -= dx * k, sy[g] -= dy * k, sz[g] -= dz * k, ++count[g];
       }
@@ -217,9 +216,9 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
     for (int e = first; e < last; ++e) {
       const int i = entries[e];
       if (count[e] == 0 || model.pinned[i]) continue;
-      x[i] += sx[e] / count[e] / steps;
-      y[i] += sy[e] / count[e] / steps;
-      z[i] += sz[e] / count[e] / steps;
+      state.position[0][i] += sx[e] / count[e] / steps;
+      state.position[1][i] += sy[e] / count[e] / steps;
+      state.position[2][i] += sz[e] / count[e] / steps;
     }
   }
 }
@@ -256,7 +255,6 @@ StepWorkspace::StepWorkspace(const ClothModel& model) {
   for (int t = 0; t < tris; ++t)
     for (int v : model.triangles[t]) vertex_triangles[fill[v]++] = t;
 }
-
 
 void accumulate_spring_forces(const ClothModel& model, const SimParams& params, const ClothState& state,
                               StepWorkspace& ws) {
@@ -408,7 +406,7 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
         ws.hash.compute_keys(state.position, box, mine.begin, mine.end);
 #pragma omp barrier
 #pragma omp master
-        ws.hash.sort_by_bucket();
+        ws.hash.sort_by_bucket(state.position);
 #pragma omp barrier
         self_collide_buckets(model, params, state, ws, my_buckets);
         sync(prof.self_collision);

@@ -25,7 +25,7 @@ class SpatialHash {
   // the keys of masses [begin, end) (any thread, disjoint ranges), then
   // the counting sort that groups masses by bucket (one thread).
   void compute_keys(const Coords& position, const Vec3& box_size, int begin, int end);
-  void sort_by_bucket();
+  void sort_by_bucket(const Coords& position);
   void build(const Coords& position, const Vec3& box_size);
 
   CellKey key_of(int particle) const { return key_[particle]; }
@@ -34,6 +34,10 @@ class SpatialHash {
   // increasing order. A bucket may hold masses of two boxes: compare key_of().
   int bucket_start(int b) const { return cell_start_[b]; }
   const std::vector<int>& entries() const { return entries_; }
+  // The positions at build time in entries() order, so a bucket's masses are
+  // contiguous in memory: sorted_position()[axis][e] is entries()[e]'s.
+  const Coords& sorted_position() const { return sorted_position_; }
+  const std::vector<CellKey>& sorted_key() const { return sorted_key_; }
 
   // Calls fn(j) for every mass j != i in the same box as i, in increasing order.
   template <class Fn>
@@ -54,6 +58,8 @@ class SpatialHash {
   std::vector<std::uint32_t> bucket_of_;  // per mass
   std::vector<int> cell_start_;     // per bucket, prefix sums; size buckets + 1
   std::vector<int> entries_;        // masses grouped by bucket
+  Coords sorted_position_;          // positions in entries_ order
+  std::vector<CellKey> sorted_key_; // keys in entries_ order
 };
 
 }  // namespace clothsim
