@@ -27,5 +27,5 @@ scripts/fuzz.sh 60
 echo "fuzzing: $((SECONDS - start)) s"
 
 start=$SECONDS
-(cd build && ctest --output-on-failure -L soak)
+(cd build && ctest -j "$jobs" --output-on-failure -L soak)
 echo "soak: $((SECONDS - start)) s"
