@@ -60,7 +60,7 @@ TEST(BoxShape, RotatedBoxUsesItsOwnAxes) {
   // world (0.3, 0.9, 0) is local (0.9, -0.3, 0): gaps x 0.1, y 0.2 -> local +x face
   // tangent local (1, -0.3, 0) = world (0.3, 1, 0), outward world +y
   expect_near(collide_box(b, {0.3, 0.9, 0}, {0.3, 1.2, 0}), {0.3, 1 + surface_offset, 0});
-  // world (0.45, 0, 0) is local (0, -0.45, 0): outside the half extent 0.5? no, inside by 0.05 -> -y local = +x world
+  // world (0.45, 0, 0) is local (0, -0.45, 0): 0.05 inside the local -y face, which faces world +x
   expect_near(collide_box(b, {0.45, 0, 0}, {0.6, 0, 0}), {0.5 + surface_offset, 0, 0});
   EXPECT_EQ(collide_box(b, {0.6, 0, 0}, {0.7, 0, 0}), Vec3(0.6, 0, 0));
 }
