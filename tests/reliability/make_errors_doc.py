@@ -22,7 +22,7 @@ def scene(top):
 # (section, what, file name, file contents or None, extra arguments)
 SCENE_CASES = [
     ("Unknown key", "unknown_key.json", cloth('"colour": "red"')),
-    ("Unknown top-level key", "unknown_top.json", scene('"wind": [1, 0, 0]')),
+    ("Unknown top-level key", "unknown_top.json", scene('"breeze": [1, 0, 0]')),
     ("Missing key: no cloth", "no_cloth.json", '{"sphere": {"origin": [0, 0, 0], "radius": 1}}'),
     ("Missing key: cloth attribute", "no_width.json",
      '{"cloth": {"height": 1, "num_width_points": 4, "num_height_points": 3}}'),
@@ -74,6 +74,12 @@ SCENE_CASES = [
     ("Not an object at the top level", "top_array.json", "[1, 2, 3]"),
     ("NaN or Infinity literal (not JSON)", "nan.json",
      '{"cloth": {"width": NaN, "height": 1, "num_width_points": 4, "num_height_points": 3}}'),
+    ("Wind speed negative", "wind_speed.json", scene('"wind": {"direction": [1, 0, 0], "speed": -2}')),
+    ("Wind direction zero", "wind_direction.json", scene('"wind": {"direction": [0, 0, 0], "speed": 2}')),
+    ("Box half extents not positive", "box.json",
+     scene('"box": {"center": [0, 0, 0], "half_extents": [0.2, 0, 0.2]}')),
+    ("Capsule radius not positive", "capsule.json", scene('"capsule": {"a": [0, 0, 0], "b": [1, 0, 0], "radius": 0}')),
+    ("Mesh OBJ file missing", "mesh_missing.json", scene('"mesh": {"obj": "no_such.obj"}')),
     ("Deeply nested value", "deep.json", '{"cloth": ' + "[" * 200000 + "]" * 200000 + "}"),
     ("Grid too large for memory", "grid_too_large.json",
      '{"cloth": {"width": 1, "height": 1, "num_width_points": 100000, "num_height_points": 100000}}'),
