@@ -95,6 +95,7 @@ int main(int argc, char** argv) {
       s.params.self_collision = sc ? SelfCollisionMode::point : SelfCollisionMode::off;
       rows.push_back({std::string(name) + " 50x50" + (sc ? " sc on" : " sc off"), s});
     }
+  rows.push_back({"wind 45x30 (scene/wind.json)", bench::seed_scene("wind")});
   if (!small_only)
     for (int n : sizes) rows.push_back({"selfCollision " + std::to_string(n) + "x" + std::to_string(n) + " sc on",
                                         bench::scaled_self_collision(n)});
