@@ -267,29 +267,6 @@ TEST(MeshShape, OpenOrInconsistentMeshesAreRefusedNamingTheLine) {
 
 // ---- cloths dropped on each shape ----
 
-// Steps `run` stage by stage for `seconds`, recording the deepest penetration
-// right after the collision stage and after Provot (depth(p) > 0 inside).
-template <class Depth>
-std::pair<double, double> deepest_while_running(test::Run& run, double seconds, Depth&& depth) {
-  double after_collisions = 0.0, after_step = 0.0;
-  auto deepest = [&] {
-    double d = 0.0;
-    for (int i = 0; i < run.model.particle_count; ++i) d = std::max(d, depth(run.state.get(i)));
-    return d;
-  };
-  const int steps = static_cast<int>(seconds * run.scene.params.frames_per_sec * run.scene.params.simulation_steps);
-  for (int k = 0; k < steps; ++k) {
-    accumulate_spring_forces(run.model, run.scene.params, run.state, run.ws);
-    integrate_verlet(run.model, run.scene.params, run.state, run.ws);
-    self_collide(run.model, run.scene.params, run.state, run.ws);
-    collide_objects(run.model, run.scene.colliders, run.state, run.ws);
-    after_collisions = std::max(after_collisions, deepest());
-    enforce_provot(run.model, run.state);
-    after_step = std::max(after_step, deepest());
-  }
-  return {after_collisions, after_step};
-}
-
 Scene small(Scene s) {
   s.cloth.num_width_points = 20;
   s.cloth.num_height_points = 20;
@@ -313,7 +290,7 @@ double mesh_depth(const MeshCollider& m, const Vec3& p) {
 TEST(ShapeScenes, BoxNoMassEndsInside) {
   test::Run run(small(test::shipped_scene("box.json")));
   const Box b = run.scene.colliders.boxes.at(0);
-  const auto [collisions, provot] = deepest_while_running(run, 1.5, [&](const Vec3& p) { return box_depth(b, p); });
+  const auto [collisions, provot] = test::deepest_while_running(run, 1.5, [&](const Vec3& p) { return box_depth(b, p); });
   std::printf("box: deepest %.3g m after collisions, %.3g m after Provot\n", collisions, provot);
   EXPECT_LT(collisions, 1e-4);
   EXPECT_LT(provot, 0.02 * run.model.thickness);
@@ -326,7 +303,7 @@ TEST(ShapeScenes, CapsuleNoMassEndsInside) {
   test::Run run(small(test::shipped_scene("capsule.json")));
   const Capsule c = run.scene.colliders.capsules.at(0);
   const auto [collisions, provot] =
-      deepest_while_running(run, 1.5, [&](const Vec3& p) { return capsule_depth(c, p); });
+      test::deepest_while_running(run, 1.5, [&](const Vec3& p) { return capsule_depth(c, p); });
   std::printf("capsule: deepest %.3g m after collisions, %.3g m after Provot\n", collisions, provot);
   EXPECT_LT(collisions, 1e-4);
   EXPECT_LT(provot, 0.02 * run.model.thickness);
@@ -338,7 +315,7 @@ TEST(ShapeScenes, CapsuleNoMassEndsInside) {
 TEST(ShapeScenes, MeshNoMassEndsInside) {
   test::Run run(small(test::shipped_scene("mesh.json")));
   const MeshCollider& m = run.scene.colliders.meshes.at(0);
-  const auto [collisions, provot] = deepest_while_running(run, 1.5, [&](const Vec3& p) { return mesh_depth(m, p); });
+  const auto [collisions, provot] = test::deepest_while_running(run, 1.5, [&](const Vec3& p) { return mesh_depth(m, p); });
   std::printf("mesh: deepest %.3g m after collisions, %.3g m after Provot\n", collisions, provot);
   EXPECT_LT(collisions, 1e-4);
   EXPECT_LT(provot, 0.02 * run.model.thickness);

@@ -25,23 +25,8 @@ TEST(Scenes, Pinned2HangsFromItsTwoPins) {
 TEST(Scenes, SphereDrapesWithNoMassInsideTheSphere) {
   test::Run run(test::shipped_scene("sphere.json"));
   const Sphere& s = run.scene.colliders.spheres[0];
-  auto deepest = [&] {
-    double depth = 0.0;
-    for (int i = 0; i < run.model.particle_count; ++i)
-      depth = std::max(depth, s.radius - (run.state.get(i) - s.origin).norm());
-    return depth;
-  };
-  double after_collisions = 0.0, after_step = 0.0;
-  for (int k = 0; k < 2 * 2700; ++k) {
-    // the step's stages one by one, to look right after the collision stage
-    accumulate_spring_forces(run.model, run.scene.params, run.state, run.ws);
-    integrate_verlet(run.model, run.scene.params, run.state, run.ws);
-    self_collide(run.model, run.scene.params, run.state, run.ws);
-    collide_objects(run.model, run.scene.colliders, run.state, run.ws);
-    after_collisions = std::max(after_collisions, deepest());
-    enforce_provot(run.model, run.state);
-    after_step = std::max(after_step, deepest());
-  }
+  const auto [after_collisions, after_step] =
+      test::deepest_while_running(run, 2.0, [&](const Vec3& p) { return s.radius - (p - s.origin).norm(); });
   // Provot runs after the collisions (the assignment's order) and can pull a
   // stretched spring's ends into the sphere; the next collision moves such a
   // mass from that last position only (1 - friction) of the way out. Measured:
