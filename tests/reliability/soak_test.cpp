@@ -51,6 +51,14 @@ void soak(const std::string& scene_name) {
   const double drop = top + std::max(run.model.width, run.model.height);  // m
   const double energy_bound = 2.0 * mass * params.gravity.norm() * drop;  // J
 
+  // Energy balance: damping, friction and Provot only take energy out, so the
+  // kinetic energy never exceeds the potential energy released by the fall of
+  // the centroid (5% and 1 J of slack for self-collision's small repulsion).
+  // sphere.json has no floor: after some minutes the cloth slides off the
+  // sphere and falls at its terminal speed (damping keeps 0.998 of the
+  // velocity per step: v = g dt / 0.002 = 1.8 m/s, about 245 J), which this
+  // allows and a "no livelier than the first minute" rule would not.
+  const double start_height = clothsim::centroid(run.state).y();
   double first_minute_energy = 0, last_minute_energy = 0, max_energy = 0;
   double rss_after_first_minute = 0;
   const auto start = std::chrono::steady_clock::now();
@@ -63,6 +71,8 @@ void soak(const std::string& scene_name) {
     const double energy = clothsim::kinetic_energy(run.model, params, run.state);
     ASSERT_TRUE(std::isfinite(energy)) << scene_name << " at frame " << frame;
     ASSERT_LE(energy, energy_bound) << scene_name << " at frame " << frame;
+    const double released = mass * params.gravity.norm() * (start_height - clothsim::centroid(run.state).y());
+    ASSERT_LE(energy, 1.05 * std::max(0.0, released) + 1.0) << scene_name << " at frame " << frame;
     max_energy = std::max(max_energy, energy);
     if (frame <= minute_frames) first_minute_energy = std::max(first_minute_energy, energy);
     if (frame > total_frames - minute_frames) last_minute_energy = std::max(last_minute_energy, energy);
@@ -78,8 +88,6 @@ void soak(const std::string& scene_name) {
   std::printf("soak %s: resident memory %.2f MiB after the first minute, %.2f MiB at the end\n",
               scene_name.c_str(), rss_after_first_minute / 1048576.0, rss_end / 1048576.0);
 
-  // no energy creeping in: the last minute is no livelier than the first (the fall)
-  EXPECT_LE(last_minute_energy, first_minute_energy + 1e-9) << scene_name;
   // step() allocates nothing: memory is flat (a few pages of slack for the C library)
   EXPECT_LE(rss_end - rss_after_first_minute, 256.0 * 1024) << scene_name;
 }
