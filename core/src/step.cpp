@@ -171,6 +171,16 @@ bool any_over_limit(const double* __restrict x, const double* __restrict y, cons
   return over > 0;
 }
 
+// The push on i from j is (pi - pj) times this: what brings them min_dist
+// apart, or 0 when they already are (or coincide: no direction to push).
+inline bool in_contact(double dist2, double min_dist) { return dist2 < min_dist * min_dist && dist2 != 0.0; }
+
+inline double push_scale(double dist2, double min_dist) {
+  if (!in_contact(dist2, min_dist)) return 0.0;
+  const double dist = std::sqrt(dist2);
+  return (min_dist - dist) / dist;
+}
+
 void swap_positions(ClothState& state) {
   for (int axis = 0; axis < 3; ++axis) std::swap(state.position[axis], state.last_position[axis]);
 }
@@ -195,7 +205,6 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
   double* __restrict sz = ws.push_sum[2].data();
   int* __restrict count = ws.push_count.data();
   const double min_dist = 2.0 * model.thickness;
-  const double min_dist2 = min_dist * min_dist;
   const double steps = params.simulation_steps;
   for (int b = buckets.begin; b < buckets.end; ++b) {
     const int first = hash.bucket_start(b), last = hash.bucket_start(b + 1);
@@ -206,9 +215,8 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
         if (key[g] != key[e]) continue;
         const double dx = px[e] - px[g], dy = py[e] - py[g], dz = pz[e] - pz[g];
         const double dist2 = dx * dx + dy * dy + dz * dz;
-        if (dist2 >= min_dist2 || dist2 == 0.0) continue;
-        const double dist = std::sqrt(dist2);
-        const double k = (min_dist - dist) / dist;  // push on e: (pe - pg) k; on g: the opposite
+        if (!in_contact(dist2, min_dist)) continue;
+        const double k = push_scale(dist2, min_dist);  // push on e: (pe - pg) k; on g: the opposite
         sx[e] += dx * k, sy[e] += dy * k, sz[e] += dz * k, ++count[e];
         sx[g] -= dx * k, sy[g] -= dy * k, sz[g] -= dz * k, ++count[g];
       }
@@ -286,11 +294,7 @@ void collide_objects(const ClothModel& model, const Colliders& colliders, ClothS
 
 Vec3 self_collision_push(const Vec3& pi, const Vec3& pj, double thickness) {
   const Vec3 d = pi - pj;
-  const double dist2 = d.squaredNorm();
-  const double min_dist = 2.0 * thickness;
-  if (dist2 >= min_dist * min_dist || dist2 == 0.0) return Vec3::Zero();
-  const double dist = std::sqrt(dist2);
-  return d * ((min_dist - dist) / dist);
+  return d * push_scale(d.squaredNorm(), 2.0 * thickness);
 }
 
 void provot_correct(Vec3& pa, bool a_pinned, Vec3& pb, bool b_pinned, double rest_length) {

@@ -28,10 +28,9 @@ class SpatialHash {
   void sort_by_bucket(const Coords& position);
   void build(const Coords& position, const Vec3& box_size);
 
-  CellKey key_of(int particle) const { return key_[particle]; }
   int bucket_count() const { return static_cast<int>(mask_) + 1; }
   // Bucket b's masses are entries()[bucket_start(b) .. bucket_start(b + 1)), in
-  // increasing order. A bucket may hold masses of two boxes: compare key_of().
+  // increasing order. A bucket may hold masses of two boxes: compare sorted_key().
   int bucket_start(int b) const { return cell_start_[b]; }
   const std::vector<int>& entries() const { return entries_; }
   // The positions at build time in entries() order, so a bucket's masses are
