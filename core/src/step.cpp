@@ -106,6 +106,13 @@ void gather_wind_forces(StepWorkspace& ws, Range r) {
   }
 }
 
+// force[q] += as_a[q], then -= as_b[q]: a family's springs seen from their end a and end b.
+// Its own function: inlined into verlet's family loop GCC vectorises it with gathers (3x slower).
+[[gnu::noinline]] void add_spring_ends(double* __restrict force, const double* __restrict as_a,
+                                       const double* __restrict as_b, int len) {
+  for (int q = 0; q < len; ++q) force[q] = (force[q] + as_a[q]) - as_b[q];
+}
+
 // Damped Verlet over [begin, end), written into last_position (swapped after):
 // x(t+dt) = x(t) + (1 - d/100) (x(t) - x(t-dt)) + F/m dt^2; pinned masses stay.
 void verlet(const ClothModel& model, const SimParams& params, ClothState& state, StepWorkspace& ws, Range r) {
@@ -140,14 +147,8 @@ void verlet(const ClothModel& model, const SimParams& params, ClothState& state,
         for (int q = 0; q < len; ++q) force[q] = external;
       // as end a of each family's spring at slot p, then end b of the one at p + offset:
       // the order the flat spring list visits them, so sums round the same way
-      for (int k = 0; k < families; ++k) {
-        const double* __restrict as_a = fam_force[k] + start;
-        const double* __restrict as_b = fam_force[k] + start + fam_offset[k];
-        for (int q = 0; q < len; ++q) {
-          force[q] += as_a[q];
-          force[q] -= as_b[q];
-        }
-      }
+      for (int k = 0; k < families; ++k)
+        add_spring_ends(force, fam_force[k] + start, fam_force[k] + start + fam_offset[k], len);
       for (int q = 0; q < len; ++q) {
         const int p = start + q;
         const double w = free_weight[p];
@@ -314,13 +315,27 @@ void provot_correct(Vec3& pa, bool a_pinned, Vec3& pb, bool b_pinned, double res
   }
 }
 
+// The first slot in [begin, end) whose spring is over its limit, or end. Checks
+// a chunk of springs in one vectorised pass and looks closer only at a chunk
+// that has one.
+int first_over_limit(const double* x, const double* y, const double* z, std::ptrdiff_t off, const double* rest,
+                     const double* exists, int begin, int end) {
+  constexpr int chunk = 64;
+  for (int start = begin; start < end; start += chunk) {
+    const int stop = std::min(start + chunk, end);
+    if (!any_over_limit(x, y, z, off, rest, exists, start, stop)) continue;
+    for (int a = start; a < stop; ++a)
+      if (any_over_limit(x, y, z, off, rest, exists, a, a + 1)) return a;
+  }
+  return end;
+}
+
 void enforce_provot(const ClothModel& model, ClothState& state) {
   // Sequential in spring order (Gauss-Seidel), as the original: each
   // correction sees the ones before it. Every spring, enabled or not.
-  // Springs are checked 8 at a time in a vectorisable pass; only a group
-  // with a spring over its limit is walked one by one, so skipping the
-  // others changes nothing (their positions have not moved since).
-  constexpr int group = 8;
+  // Springs under their limit are skipped without a visit: the scan after a
+  // correction restarts at the next spring with the corrected positions, so
+  // every spring is checked with exactly the positions the original sees.
   double* x = state.position[0].data();
   double* y = state.position[1].data();
   double* z = state.position[2].data();
@@ -328,17 +343,13 @@ void enforce_provot(const ClothModel& model, ClothState& state) {
   for (const SpringFamily& fam : model.spring_families) {
     const std::ptrdiff_t off = fam.offset;
     const double* rest = fam.rest_length.data();
-    for (int start = static_cast<int>(off); start < n; start += group) {
-      const int stop = std::min(start + group, n);
-      if (!any_over_limit(x, y, z, off, rest, fam.exists.data(), start, stop)) continue;
-      for (int a = start; a < stop; ++a) {
-        if (!any_over_limit(x, y, z, off, rest, fam.exists.data(), a, a + 1)) continue;
-        const int b = static_cast<int>(a - off);
-        Vec3 pa = state.get(a), pb = state.get(b);
-        provot_correct(pa, model.pinned[a], pb, model.pinned[b], rest[a]);
-        state.set(a, pa);
-        state.set(b, pb);
-      }
+    for (int a = first_over_limit(x, y, z, off, rest, fam.exists.data(), static_cast<int>(off), n); a < n;
+         a = first_over_limit(x, y, z, off, rest, fam.exists.data(), a + 1, n)) {
+      const int b = static_cast<int>(a - off);
+      Vec3 pa = state.get(a), pb = state.get(b);
+      provot_correct(pa, model.pinned[a], pb, model.pinned[b], rest[a]);
+      state.set(a, pa);
+      state.set(b, pb);
     }
   }
 }
