@@ -49,8 +49,10 @@ void SpatialHash::reserve(int particle_count) {
   bucket_of_.assign(particle_count, 0);
   entries_.assign(particle_count, 0);
   cell_start_.assign(buckets + 1, 0);
-  for (auto& axis : sorted_position_) axis.assign(particle_count, 0.0);
-  sorted_key_.assign(particle_count, 0);
+  for (auto& axis : sorted_position_) axis.assign(particle_count + sorted_padding, 0.0);
+  sorted_key_.assign(particle_count + sorted_padding, 0);
+  crowded_.assign(buckets, 0);
+  crowded_count_ = 0;
 }
 
 namespace {
@@ -75,7 +77,12 @@ void SpatialHash::sort_by_bucket(const Coords& position) {
   std::fill(cell_start_.begin(), cell_start_.end(), 0);
   // count masses per bucket (shifted by one so the prefix sum gives ends)
   for (int i = 0; i < n; ++i) ++cell_start_[bucket_of_[i] + 1];
-  for (std::size_t b = 1; b < cell_start_.size(); ++b) cell_start_[b] += cell_start_[b - 1];
+  crowded_count_ = 0;
+  for (std::size_t b = 1; b < cell_start_.size(); ++b) {
+    crowded_[crowded_count_] = static_cast<int>(b - 1);
+    crowded_count_ += cell_start_[b] >= 2;  // branch-free append
+    cell_start_[b] += cell_start_[b - 1];
+  }
   // scatter, walking masses backwards so each bucket lists them in increasing order
   for (int i = n - 1; i >= 0; --i) entries_[--cell_start_[bucket_of_[i] + 1]] = i;
   // cell_start_[b + 1] now holds bucket b's start; shift back to [b]

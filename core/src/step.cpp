@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 #include "clothsim/wind.h"
@@ -174,7 +175,7 @@ bool any_over_limit(const double* __restrict x, const double* __restrict y, cons
 
 // The push on i from j is (pi - pj) times this: what brings them min_dist
 // apart, or 0 when they already are (or coincide: no direction to push).
-inline bool in_contact(double dist2, double min_dist) { return dist2 < min_dist * min_dist && dist2 != 0.0; }
+inline bool in_contact(double dist2, double min_dist) { return (dist2 < min_dist * min_dist) & (dist2 != 0.0); }
 
 inline double push_scale(double dist2, double min_dist) {
   if (!in_contact(dist2, min_dist)) return 0.0;
@@ -182,11 +183,48 @@ inline double push_scale(double dist2, double min_dist) {
   return (min_dist - dist) / dist;
 }
 
+// Eight doubles / 64-bit integers in one vector register (GCC and clang vector
+// extensions): the contact scan below runs over buckets of 2 to 50 masses,
+// too short for the auto-vectoriser, which leaves such loops scalar.
+using Lanes = double __attribute__((vector_size(8 * sizeof(double))));
+using LaneBits = std::int64_t __attribute__((vector_size(8 * sizeof(double))));
+constexpr int lane_count = 8;
+static_assert(lane_count == SpatialHash::sorted_padding);
+
+inline Lanes load_lanes(const double* p) {
+  Lanes v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+// Whether any of masses e + 1 .. last - 1 (bucket order) shares e's box and is
+// in contact with it. Reads whole vectors past `last` (the hash pads its
+// sorted arrays) and masks those lanes off.
+bool contact_after(const double* px, const double* py, const double* pz, const CellKey* key, int e, int last,
+                   double min_dist) {
+  const LaneBits lane = {0, 1, 2, 3, 4, 5, 6, 7};
+  const Lanes ex = Lanes{} + px[e], ey = Lanes{} + py[e], ez = Lanes{} + pz[e];
+  const LaneBits ek = LaneBits{} + static_cast<std::int64_t>(key[e]);
+  const double min_dist2 = min_dist * min_dist;
+  LaneBits any = {};
+  for (int start = e + 1; start < last; start += lane_count) {
+    const Lanes dx = ex - load_lanes(px + start), dy = ey - load_lanes(py + start), dz = ez - load_lanes(pz + start);
+    const Lanes dist2 = dx * dx + dy * dy + dz * dz;
+    LaneBits k;
+    std::memcpy(&k, key + start, sizeof k);
+    // the test of in_contact(), lane by lane
+    any |= (dist2 < min_dist2) & (dist2 != 0.0) & (k == ek) & (lane < last - start);
+  }
+  std::int64_t found = 0;
+  for (int l = 0; l < lane_count; ++l) found |= any[l];
+  return found != 0;
+}
+
 void swap_positions(ClothState& state) {
   for (int axis = 0; axis < 3; ++axis) std::swap(state.position[axis], state.last_position[axis]);
 }
 
-// Part 4 over hash buckets [begin, end): every pair of masses in one box
+// Part 4 over the crowded hash buckets [begin, end) (SpatialHash::crowded_buckets): every pair of masses in one box
 // closer than 2 * thickness pushes both apart; each free mass then moves by
 // the average of its pushes / simulation_steps. All pushes of a bucket are
 // computed before any is applied (Jacobi), and boxes never share masses, so
@@ -207,11 +245,13 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
   int* __restrict count = ws.push_count.data();
   const double min_dist = 2.0 * model.thickness;
   const double steps = params.simulation_steps;
-  for (int b = buckets.begin; b < buckets.end; ++b) {
+  for (int c = buckets.begin; c < buckets.end; ++c) {
+    const int b = hash.crowded_buckets()[c];
     const int first = hash.bucket_start(b), last = hash.bucket_start(b + 1);
-    if (last - first < 2) continue;
     for (int e = first; e < last; ++e) sx[e] = sy[e] = sz[e] = count[e] = 0;
     for (int e = first; e < last; ++e) {
+      // most masses touch nobody: one vectorised count over the bucket says so
+      if (!contact_after(px, py, pz, key, e, last, min_dist)) continue;
       for (int g = e + 1; g < last; ++g) {
         if (key[g] != key[e]) continue;
         const double dx = px[e] - px[g], dy = py[e] - py[g], dz = pz[e] - pz[g];
@@ -285,7 +325,7 @@ void integrate_verlet(const ClothModel& model, const SimParams& params, ClothSta
 void self_collide(const ClothModel& model, const SimParams& params, ClothState& state, StepWorkspace& ws) {
   if (params.self_collision == SelfCollisionMode::off) return;
   ws.hash.build(state.position, model.hash_box_size());
-  self_collide_buckets(model, params, state, ws, {0, ws.hash.bucket_count()});
+  self_collide_buckets(model, params, state, ws, {0, ws.hash.crowded_count()});
 }
 
 void collide_objects(const ClothModel& model, const Colliders& colliders, ClothState& state,
@@ -392,7 +432,6 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
   {
     const int t = omp_get_thread_num(), team = omp_get_num_threads();
     const Range mine = share(n, t, team);
-    const Range my_buckets = share(ws.hash.bucket_count(), t, team);
     const Range my_triangles = share(triangle_count, t, team);
     Clock::time_point mark = Clock::now();  // the master's clock is the one that counts
     // Waits for every thread, then the master books the time since its last mark.
@@ -423,7 +462,7 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
 #pragma omp master
         ws.hash.sort_by_bucket(state.position);
 #pragma omp barrier
-        self_collide_buckets(model, params, state, ws, my_buckets);
+        self_collide_buckets(model, params, state, ws, share(ws.hash.crowded_count(), t, team));
         sync(prof.self_collision);
       }
       // push masses out of spheres and back over planes

@@ -19,6 +19,7 @@ inline CellKey cell_key(const Vec3& p, const Vec3& box_size) { return cell_key(p
 
 class SpatialHash {
  public:
+  static constexpr int sorted_padding = 8;
   // Sizes the arrays for `particle_count` masses; building then allocates nothing.
   void reserve(int particle_count);
   // Building is two phases so threads can share the first:
@@ -32,9 +33,15 @@ class SpatialHash {
   // Bucket b's masses are entries()[bucket_start(b) .. bucket_start(b + 1)), in
   // increasing order. A bucket may hold masses of two boxes: compare sorted_key().
   int bucket_start(int b) const { return cell_start_[b]; }
+  // The buckets holding two masses or more (the only ones with pairs to test),
+  // in increasing order: crowded_buckets()[0 .. crowded_count()).
+  const std::vector<int>& crowded_buckets() const { return crowded_; }
+  int crowded_count() const { return crowded_count_; }
   const std::vector<int>& entries() const { return entries_; }
   // The positions at build time in entries() order, so a bucket's masses are
   // contiguous in memory: sorted_position()[axis][e] is entries()[e]'s.
+  // Both are padded with sorted_padding zeros past the last mass, so a kernel
+  // may read a whole vector of lanes from any mass on (and mask the extra ones).
   const Coords& sorted_position() const { return sorted_position_; }
   const std::vector<CellKey>& sorted_key() const { return sorted_key_; }
 
@@ -59,6 +66,8 @@ class SpatialHash {
   std::vector<int> entries_;        // masses grouped by bucket
   Coords sorted_position_;          // positions in entries_ order
   std::vector<CellKey> sorted_key_; // keys in entries_ order
+  std::vector<int> crowded_;        // buckets with >= 2 masses, first crowded_count_ used
+  int crowded_count_ = 0;
 };
 
 }  // namespace clothsim
