@@ -191,10 +191,10 @@ using LaneBits = std::int64_t __attribute__((vector_size(8 * sizeof(double))));
 constexpr int lane_count = 8;
 static_assert(lane_count == SpatialHash::sorted_padding);
 
-inline Lanes load_lanes(const double* p) {
-  Lanes v;
+// (through a reference: a vector returned by value changes the ABI without AVX-512)
+template <class Vector, class T>
+inline void load_lanes(Vector& v, const T* p) {
   std::memcpy(&v, p, sizeof v);
-  return v;
 }
 
 // Whether any of masses e + 1 .. last - 1 (bucket order) shares e's box and is
@@ -208,10 +208,11 @@ bool contact_after(const double* px, const double* py, const double* pz, const C
   const double min_dist2 = min_dist * min_dist;
   LaneBits any = {};
   for (int start = e + 1; start < last; start += lane_count) {
-    const Lanes dx = ex - load_lanes(px + start), dy = ey - load_lanes(py + start), dz = ez - load_lanes(pz + start);
-    const Lanes dist2 = dx * dx + dy * dy + dz * dz;
+    Lanes x, y, z;
     LaneBits k;
-    std::memcpy(&k, key + start, sizeof k);
+    load_lanes(x, px + start), load_lanes(y, py + start), load_lanes(z, pz + start), load_lanes(k, key + start);
+    const Lanes dx = ex - x, dy = ey - y, dz = ez - z;
+    const Lanes dist2 = dx * dx + dy * dy + dz * dz;
     // the test of in_contact(), lane by lane
     any |= (dist2 < min_dist2) & (dist2 != 0.0) & (k == ek) & (lane < last - start);
   }
