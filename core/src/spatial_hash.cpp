@@ -48,7 +48,7 @@ void SpatialHash::reserve(int particle_count) {
   key_.assign(particle_count, 0);
   bucket_of_.assign(particle_count, 0);
   entries_.assign(particle_count, 0);
-  cell_start_.assign(buckets + 1, 0);
+  cell_start_.assign(buckets + 2, 0);
   for (auto& axis : sorted_position_) axis.assign(particle_count + sorted_padding, 0.0);
   sorted_key_.assign(particle_count + sorted_padding, 0);
   crowded_.assign(buckets, 0);
@@ -74,26 +74,27 @@ void SpatialHash::compute_keys(const Coords& position, const Vec3& box_size, int
 
 void SpatialHash::sort_by_bucket(const Coords& position) {
   const int n = static_cast<int>(key_.size());
+  const std::size_t buckets = cell_start_.size() - 2;
   std::fill(cell_start_.begin(), cell_start_.end(), 0);
   // count masses per bucket (shifted by one so the prefix sum gives ends)
   for (int i = 0; i < n; ++i) ++cell_start_[bucket_of_[i] + 1];
   crowded_count_ = 0;
-  for (std::size_t b = 1; b < cell_start_.size(); ++b) {
+  for (std::size_t b = 1; b <= buckets; ++b) {
     crowded_[crowded_count_] = static_cast<int>(b - 1);
     crowded_count_ += cell_start_[b] >= 2;  // branch-free append
     cell_start_[b] += cell_start_[b - 1];
   }
   // scatter, walking masses backwards so each bucket lists them in increasing order
-  for (int i = n - 1; i >= 0; --i) entries_[--cell_start_[bucket_of_[i] + 1]] = i;
-  // cell_start_[b + 1] now holds bucket b's start; shift back to [b]
-  for (std::size_t b = 0; b + 1 < cell_start_.size(); ++b) cell_start_[b] = cell_start_[b + 1];
-  cell_start_.back() = n;
-  // gather positions and keys into bucket order
-  for (int e = 0; e < n; ++e) {
-    const int i = entries_[e];
+  // (the positions and keys go along: one random write each, no second pass)
+  for (int i = n - 1; i >= 0; --i) {
+    const int e = --cell_start_[bucket_of_[i] + 1];
+    entries_[e] = i;
     for (int axis = 0; axis < 3; ++axis) sorted_position_[axis][e] = position[axis][i];
     sorted_key_[e] = key_[i];
   }
+  // cell_start_[b + 1] now holds bucket b's start (bucket_start reads it there),
+  // and the slot after the last bucket's holds the end of them all
+  cell_start_.back() = n;
 }
 
 void SpatialHash::build(const Coords& position, const Vec3& box_size) {

@@ -32,7 +32,7 @@ class SpatialHash {
   int bucket_count() const { return static_cast<int>(mask_) + 1; }
   // Bucket b's masses are entries()[bucket_start(b) .. bucket_start(b + 1)), in
   // increasing order. A bucket may hold masses of two boxes: compare sorted_key().
-  int bucket_start(int b) const { return cell_start_[b]; }
+  int bucket_start(int b) const { return cell_start_[b + 1]; }
   // The buckets holding two masses or more (the only ones with pairs to test),
   // in increasing order: crowded_buckets()[0 .. crowded_count()).
   const std::vector<int>& crowded_buckets() const { return crowded_; }
@@ -50,7 +50,7 @@ class SpatialHash {
   void for_each_neighbour(int i, Fn&& fn) const {
     const CellKey k = key_[i];
     const std::uint32_t b = bucket(k);
-    for (int e = cell_start_[b]; e < cell_start_[b + 1]; ++e) {
+    for (int e = bucket_start(b); e < bucket_start(b + 1); ++e) {
       const int j = entries_[e];
       if (j != i && key_[j] == k) fn(j);
     }
@@ -62,7 +62,7 @@ class SpatialHash {
   std::uint32_t mask_ = 0;          // bucket count - 1 (a power of two)
   std::vector<CellKey> key_;        // per mass
   std::vector<std::uint32_t> bucket_of_;  // per mass
-  std::vector<int> cell_start_;     // per bucket, prefix sums; size buckets + 1
+  std::vector<int> cell_start_;     // bucket b starts at [b + 1]; [buckets + 1] = mass count
   std::vector<int> entries_;        // masses grouped by bucket
   Coords sorted_position_;          // positions in entries_ order
   std::vector<CellKey> sorted_key_; // keys in entries_ order
