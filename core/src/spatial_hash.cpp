@@ -40,7 +40,7 @@ CellKey cell_key(double x, double y, double z, const Vec3& box_size) {
 
 std::uint32_t SpatialHash::bucket(CellKey key) const { return static_cast<std::uint32_t>(mix(key)) & mask_; }
 
-void SpatialHash::reserve(int particle_count) {
+void SpatialHash::reserve(int particle_count, int max_parts) {
   // At least as many buckets as masses: a box holds about nine masses of a
   // flat cloth, so buckets outnumber boxes and few buckets hold two boxes.
   const std::uint32_t buckets = std::bit_ceil(static_cast<std::uint32_t>(std::max(particle_count, 2)));
@@ -53,6 +53,7 @@ void SpatialHash::reserve(int particle_count) {
   sorted_key_.assign(particle_count + sorted_padding, 0);
   crowded_.assign(buckets, 0);
   crowded_count_ = 0;
+  part_cursor_.assign(std::max(max_parts, 1), std::vector<int>(buckets, 0));
 }
 
 namespace {
@@ -72,34 +73,50 @@ void SpatialHash::compute_keys(const Coords& position, const Vec3& box_size, int
                    box_size.z(), mask_, key_.data(), bucket_of_.data(), begin, end);
 }
 
-void SpatialHash::sort_by_bucket(const Coords& position) {
-  const int n = static_cast<int>(key_.size());
-  const std::size_t buckets = cell_start_.size() - 2;
-  std::fill(cell_start_.begin(), cell_start_.end(), 0);
-  // count masses per bucket (shifted by one so the prefix sum gives ends)
-  for (int i = 0; i < n; ++i) ++cell_start_[bucket_of_[i] + 1];
+void SpatialHash::count_range(int part, int begin, int end) {
+  std::vector<int>& count = part_cursor_[part];
+  std::fill(count.begin(), count.end(), 0);
+  for (int i = begin; i < end; ++i) ++count[bucket_of_[i]];
+}
+
+void SpatialHash::place_buckets(int parts) {
+  // bucket b starts after every mass of the buckets before it; within b, part
+  // p's masses after those of parts 0 .. p - 1, so each bucket lists its
+  // masses in increasing order. The counts become each part's write cursors.
+  const int buckets = bucket_count();
+  int running = 0;
   crowded_count_ = 0;
-  for (std::size_t b = 1; b <= buckets; ++b) {
-    crowded_[crowded_count_] = static_cast<int>(b - 1);
-    crowded_count_ += cell_start_[b] >= 2;  // branch-free append
-    cell_start_[b] += cell_start_[b - 1];
+  for (int b = 0; b < buckets; ++b) {
+    const int start = running;
+    for (int p = 0; p < parts; ++p) {
+      const int count = part_cursor_[p][b];
+      part_cursor_[p][b] = running;
+      running += count;
+    }
+    cell_start_[b + 1] = start;
+    crowded_[crowded_count_] = b;
+    crowded_count_ += running - start >= 2;  // branch-free append
   }
-  // scatter, walking masses backwards so each bucket lists them in increasing order
-  // (the positions and keys go along: one random write each, no second pass)
-  for (int i = n - 1; i >= 0; --i) {
-    const int e = --cell_start_[bucket_of_[i] + 1];
+  cell_start_[buckets + 1] = running;
+}
+
+void SpatialHash::scatter_range(int part, const Coords& position, int begin, int end) {
+  int* cursor = part_cursor_[part].data();
+  for (int i = begin; i < end; ++i) {
+    const int e = cursor[bucket_of_[i]]++;
     entries_[e] = i;
+    // positions and keys go along, so a bucket's are contiguous for the kernel
     for (int axis = 0; axis < 3; ++axis) sorted_position_[axis][e] = position[axis][i];
     sorted_key_[e] = key_[i];
   }
-  // cell_start_[b + 1] now holds bucket b's start (bucket_start reads it there),
-  // and the slot after the last bucket's holds the end of them all
-  cell_start_.back() = n;
 }
 
 void SpatialHash::build(const Coords& position, const Vec3& box_size) {
-  compute_keys(position, box_size, 0, static_cast<int>(key_.size()));
-  sort_by_bucket(position);
+  const int n = static_cast<int>(key_.size());
+  compute_keys(position, box_size, 0, n);
+  count_range(0, 0, n);
+  place_buckets(1);
+  scatter_range(0, position, 0, n);
 }
 
 }  // namespace clothsim

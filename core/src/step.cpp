@@ -291,7 +291,8 @@ StepWorkspace::StepWorkspace(const ClothModel& model) {
     for (auto& axis : force) axis.assign(padded, 0.0);
   for (auto& axis : push_sum) axis.assign(model.particle_count, 0.0);
   push_count.assign(model.particle_count, 0);
-  hash.reserve(model.particle_count);
+  // one hash part per thread the machine can run
+  hash.reserve(model.particle_count, std::max({omp_get_max_threads(), omp_get_num_procs(), 2}));
   // wind: per-triangle thirds, per-mass sums, and the triangles around each mass
   const int tris = static_cast<int>(model.triangles.size());
   for (auto& axis : triangle_wind_force) axis.assign(tris, 0.0);
@@ -428,7 +429,8 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
   const int triangle_count = static_cast<int>(model.triangles.size());
   const Vec3 box = model.hash_box_size();
   StepProfile& prof = ws.profile;
-  const int threads = n >= parallel_threshold ? (ws.threads > 0 ? ws.threads : omp_get_max_threads()) : 1;
+  const int threads =
+      n >= parallel_threshold ? std::min(ws.threads > 0 ? ws.threads : omp_get_max_threads(), ws.max_threads()) : 1;
 #pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num(), team = omp_get_num_threads();
@@ -459,9 +461,12 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
       // keep masses of the cloth apart
       if (self_collision) {
         ws.hash.compute_keys(state.position, box, mine.begin, mine.end);
+        ws.hash.count_range(t, mine.begin, mine.end);
 #pragma omp barrier
 #pragma omp master
-        ws.hash.sort_by_bucket(state.position);
+        ws.hash.place_buckets(team);
+#pragma omp barrier
+        ws.hash.scatter_range(t, state.position, mine.begin, mine.end);
 #pragma omp barrier
         self_collide_buckets(model, params, state, ws, share(ws.hash.crowded_count(), t, team));
         sync(prof.self_collision);

@@ -20,14 +20,22 @@ inline CellKey cell_key(const Vec3& p, const Vec3& box_size) { return cell_key(p
 class SpatialHash {
  public:
   static constexpr int sorted_padding = 8;
-  // Sizes the arrays for `particle_count` masses; building then allocates nothing.
-  void reserve(int particle_count);
-  // Building is two phases so threads can share the first:
-  // the keys of masses [begin, end) (any thread, disjoint ranges), then
-  // the counting sort that groups masses by bucket (one thread).
+  // Sizes the arrays for `particle_count` masses, built by up to `max_parts`
+  // threads; building then allocates nothing.
+  void reserve(int particle_count, int max_parts = 1);
+  // Building is a counting sort in phases that threads share, each thread
+  // taking one part (a range of masses, parts in increasing order):
+  //   compute_keys  the box and bucket of masses [begin, end)     any part
+  //   count_range   how many of a part's masses fall in each bucket
+  //   place_buckets where each bucket, and each part within it, starts  (one thread)
+  //   scatter_range each part writes its masses into their buckets
+  // with a barrier between phases. build() runs them all on one thread.
   void compute_keys(const Coords& position, const Vec3& box_size, int begin, int end);
-  void sort_by_bucket(const Coords& position);
+  void count_range(int part, int begin, int end);
+  void place_buckets(int parts);
+  void scatter_range(int part, const Coords& position, int begin, int end);
   void build(const Coords& position, const Vec3& box_size);
+  int max_parts() const { return static_cast<int>(part_cursor_.size()); }
 
   int bucket_count() const { return static_cast<int>(mask_) + 1; }
   // Bucket b's masses are entries()[bucket_start(b) .. bucket_start(b + 1)), in
@@ -68,6 +76,7 @@ class SpatialHash {
   std::vector<CellKey> sorted_key_; // keys in entries_ order
   std::vector<int> crowded_;        // buckets with >= 2 masses, first crowded_count_ used
   int crowded_count_ = 0;
+  std::vector<std::vector<int>> part_cursor_;  // per part, per bucket: count, then write cursor
 };
 
 }  // namespace clothsim

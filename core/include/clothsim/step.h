@@ -34,7 +34,8 @@ struct StepWorkspace {
   std::vector<int> push_count;     // pushes per hash entry slot
   SpatialHash hash;
   StepProfile profile;
-  int threads = 0;  // 0 = OpenMP's default; 1 = single thread
+  int threads = 0;  // 0 = OpenMP's default; 1 = single thread; at most max_threads()
+  int max_threads() const { return hash.max_parts(); }
 };
 
 // The stepper stopped because the cloth became unusable.
