@@ -62,5 +62,74 @@ TEST(SpatialHash, NeighboursAreExactlyTheMassesInTheSameBox) {
   }
 }
 
+// Random masses in a small region, so buckets hold several boxes and masses.
+Coords random_positions(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  Coords pos;
+  for (auto& axis : pos) {
+    axis.resize(n);
+    for (double& v : axis) v = u(rng);
+  }
+  return pos;
+}
+
+TEST(SpatialHash, BuildingInPartsGivesTheSameBucketsAsOnePart) {
+  const int n = 601;
+  const Coords pos = random_positions(n, 11);
+  SpatialHash whole, parts;
+  whole.reserve(n);
+  parts.reserve(n, 3);
+  whole.build(pos, box);
+  const int cuts[4] = {0, 150, 151, n};  // uneven, one part of a single mass
+  for (int p = 0; p < 3; ++p) parts.compute_keys(pos, box, cuts[p], cuts[p + 1]);
+  for (int p = 0; p < 3; ++p) parts.count_range(p, cuts[p], cuts[p + 1]);
+  parts.place_buckets(3);
+  for (int p = 0; p < 3; ++p) parts.scatter_range(p, pos, cuts[p], cuts[p + 1]);
+  EXPECT_EQ(parts.entries(), whole.entries());
+  for (int b = 0; b <= whole.bucket_count(); ++b) ASSERT_EQ(parts.bucket_start(b), whole.bucket_start(b));
+  for (int e = 0; e < n; ++e) {
+    const int i = whole.entries()[e];
+    EXPECT_EQ(parts.sorted_position()[1][e], pos[1][i]);
+    EXPECT_EQ(parts.sorted_key()[e], cell_key(pos[0][i], pos[1][i], pos[2][i], box));
+  }
+  // each bucket lists its masses in increasing order
+  for (int b = 0; b < whole.bucket_count(); ++b)
+    for (int e = whole.bucket_start(b) + 1; e < whole.bucket_start(b + 1); ++e)
+      EXPECT_LT(whole.entries()[e - 1], whole.entries()[e]);
+}
+
+TEST(SpatialHash, CrowdedBucketsAreExactlyThoseWithTwoMassesAndTheSharesCoverThem) {
+  const int n = 2000;
+  const Coords pos = random_positions(n, 5);
+  SpatialHash hash;
+  hash.reserve(n);
+  hash.build(pos, box);
+  std::vector<int> want;
+  long long pairs_work = 0;
+  for (int b = 0; b < hash.bucket_count(); ++b) {
+    const int size = hash.bucket_start(b + 1) - hash.bucket_start(b);
+    if (size >= 2) want.push_back(b), pairs_work += 1LL * size * size;
+  }
+  ASSERT_GT(want.size(), 10u);
+  EXPECT_EQ(std::vector<int>(hash.crowded_buckets().begin(), hash.crowded_buckets().begin() + hash.crowded_count()),
+            want);
+  // three shares: contiguous, covering every crowded bucket, each with about a third of the work
+  int next = 0;
+  for (int p = 0; p < 3; ++p) {
+    const SpatialHash::Range r = hash.crowded_share(p, 3);
+    EXPECT_EQ(r.begin, next);
+    next = r.end;
+    long long work = 0;
+    for (int c = r.begin; c < r.end; ++c) {
+      const int b = hash.crowded_buckets()[c];
+      const long long size = hash.bucket_start(b + 1) - hash.bucket_start(b);
+      work += size * size;
+    }
+    EXPECT_NEAR(static_cast<double>(work), pairs_work / 3.0, pairs_work * 0.1) << "part " << p;
+  }
+  EXPECT_EQ(next, hash.crowded_count());
+}
+
 }  // namespace
 }  // namespace clothsim

@@ -52,6 +52,7 @@ void SpatialHash::reserve(int particle_count, int max_parts) {
   for (auto& axis : sorted_position_) axis.assign(particle_count + sorted_padding, 0.0);
   sorted_key_.assign(particle_count + sorted_padding, 0);
   crowded_.assign(buckets, 0);
+  crowded_work_.assign(buckets + 1, 0);
   crowded_count_ = 0;
   part_cursor_.assign(std::max(max_parts, 1), std::vector<int>(buckets, 0));
 }
@@ -94,10 +95,23 @@ void SpatialHash::place_buckets(int parts) {
       running += count;
     }
     cell_start_[b + 1] = start;
+    const long long size = running - start;
     crowded_[crowded_count_] = b;
-    crowded_count_ += running - start >= 2;  // branch-free append
+    crowded_work_[crowded_count_ + 1] = crowded_work_[crowded_count_] + size * size;
+    crowded_count_ += size >= 2;  // branch-free append
   }
   cell_start_[buckets + 1] = running;
+}
+
+SpatialHash::Range SpatialHash::crowded_share(int part, int parts) const {
+  // the pairs of a bucket of c masses grow as c^2: cut where the sums of c^2 are equal
+  const long long total = crowded_work_[crowded_count_];
+  auto cut = [&](int p) {
+    if (p == parts) return crowded_count_;
+    const long long* first = crowded_work_.data();
+    return static_cast<int>(std::lower_bound(first, first + crowded_count_, total * p / parts) - first);
+  };
+  return {cut(part), cut(part + 1)};
 }
 
 void SpatialHash::scatter_range(int part, const Coords& position, int begin, int end) {

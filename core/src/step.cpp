@@ -36,6 +36,14 @@ std::ptrdiff_t max_family_offset(const ClothModel& model) {
   return m;
 }
 
+// How far past a mass the slots reach whose springs end on it (b = a - offset).
+std::ptrdiff_t enabled_max_offset(const ClothModel& model, const SimParams& params) {
+  std::ptrdiff_t m = 0;
+  for (const SpringFamily& f : model.spring_families)
+    if (params.spring_type_enabled(static_cast<int>(f.type))) m = std::max(m, f.offset);
+  return m;
+}
+
 struct Range {
   int begin, end;
 };
@@ -157,6 +165,30 @@ void verlet(const ClothModel& model, const SimParams& params, ClothState& state,
       }
     }
   }
+}
+
+// Spring forces and Verlet over the thread's masses r in blocks: a block's
+// masses gather the forces of slots up to `lead` past them, so each block
+// first computes the slots it lacks, and the forces it sums are still in
+// cache. Slots [r.begin, computed_end) are done already, and those past r.end
+// belong to the next thread (done before the barrier this follows). Returns
+// the seconds spent on forces when `timed`.
+double forces_then_verlet(const ClothModel& model, const SimParams& params, ClothState& state, StepWorkspace& ws,
+                          Range r, int computed_end, int lead, bool timed) {
+  constexpr int block = 256;  // masses: their forces, 6 families x 3 axes, fit in L1
+  double force_seconds = 0.0;
+  for (int start = r.begin; start < r.end; start += block) {
+    const int stop = std::min(start + block, r.end);
+    const int needed_end = std::min(stop + lead, r.end);
+    if (needed_end > computed_end) {
+      Clock::time_point mark = timed ? Clock::now() : Clock::time_point{};
+      spring_forces(model, params, state, ws, {computed_end, needed_end});
+      if (timed) force_seconds += seconds_since(mark);
+      computed_end = needed_end;
+    }
+    verlet(model, params, state, ws, {start, stop});
+  }
+  return force_seconds;
 }
 
 // Whether any spring of one family in slots [begin, end) is longer than 1.1 rest.
@@ -428,6 +460,7 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
   const bool wind = params.wind.enabled();
   const int triangle_count = static_cast<int>(model.triangles.size());
   const Vec3 box = model.hash_box_size();
+  const int lead = static_cast<int>(enabled_max_offset(model, params));
   StepProfile& prof = ws.profile;
   const int threads =
       n >= parallel_threshold ? std::min(ws.threads > 0 ? ws.threads : omp_get_max_threads(), ws.max_threads()) : 1;
@@ -450,13 +483,19 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
 #pragma omp barrier
         gather_wind_forces(ws, mine);
       }
-      spring_forces(model, params, state, ws, mine);
+      // spring forces and damped Verlet (new position into last_position),
+      // interleaved; first the slots that the thread before this one gathers
+      const int lead_end = std::min(mine.begin + lead, mine.end);
+      spring_forces(model, params, state, ws, {mine.begin, lead_end});
       sync(prof.forces);
-      // damped Verlet: new position, last position
-      verlet(model, params, state, ws, mine);
+      const double interleaved_force_time = forces_then_verlet(model, params, state, ws, mine, lead_end, lead, t == 0);
 #pragma omp barrier
 #pragma omp master
-      swap_positions(state);
+      {
+        swap_positions(state);
+        prof.forces += interleaved_force_time;
+        prof.integrate -= interleaved_force_time;
+      }
       sync(prof.integrate);
       // keep masses of the cloth apart
       if (self_collision) {
@@ -468,7 +507,8 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
 #pragma omp barrier
         ws.hash.scatter_range(t, state.position, mine.begin, mine.end);
 #pragma omp barrier
-        self_collide_buckets(model, params, state, ws, share(ws.hash.crowded_count(), t, team));
+        const SpatialHash::Range crowded = ws.hash.crowded_share(t, team);
+        self_collide_buckets(model, params, state, ws, {crowded.begin, crowded.end});
         sync(prof.self_collision);
       }
       // push masses out of spheres and back over planes

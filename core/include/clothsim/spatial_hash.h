@@ -45,6 +45,12 @@ class SpatialHash {
   // in increasing order: crowded_buckets()[0 .. crowded_count()).
   const std::vector<int>& crowded_buckets() const { return crowded_; }
   int crowded_count() const { return crowded_count_; }
+  // Part `part` of `parts` of the crowded buckets, [begin, end) into
+  // crowded_buckets(), cut so that each part has about as many pairs to test.
+  struct Range {
+    int begin, end;
+  };
+  Range crowded_share(int part, int parts) const;
   const std::vector<int>& entries() const { return entries_; }
   // The positions at build time in entries() order, so a bucket's masses are
   // contiguous in memory: sorted_position()[axis][e] is entries()[e]'s.
@@ -75,6 +81,7 @@ class SpatialHash {
   Coords sorted_position_;          // positions in entries_ order
   std::vector<CellKey> sorted_key_; // keys in entries_ order
   std::vector<int> crowded_;        // buckets with >= 2 masses, first crowded_count_ used
+  std::vector<long long> crowded_work_;  // [k] = sum of size^2 of crowded buckets before k
   int crowded_count_ = 0;
   std::vector<std::vector<int>> part_cursor_;  // per part, per bucket: count, then write cursor
 };
