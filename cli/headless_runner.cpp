@@ -13,6 +13,7 @@
 #include "clothsim/obj_export.h"
 #include "clothsim/scene.h"
 #include "clothsim/step.h"
+#include "clothsim/tearing.h"
 
 namespace clothsim {
 namespace {
@@ -104,6 +105,8 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
       {"realtime_factor", wall > 0 ? state.time / wall : 0.0},
       {"particles", model.particle_count},
       {"springs", model.spring_count()},
+      {"torn_springs", state.torn_springs},
+      {"intact_triangles", intact_triangle_count(model, state)},
       {"finite", finite},
   };
   // Non-finite numbers have no JSON form; an unstable run reports null there.

@@ -1,5 +1,7 @@
 #include "clothsim/cloth_mesh.h"
 
+#include "clothsim/tearing.h"
+
 namespace clothsim {
 
 void compute_vertex_normals(const ClothModel& model, const ClothState& state,
@@ -7,7 +9,9 @@ void compute_vertex_normals(const ClothModel& model, const ClothState& state,
   normals.assign(model.particle_count, Vec3::Zero());
   // The cross product's length is twice the triangle's area: summing the raw
   // cross products weights each triangle by its area.
-  for (const auto& [a, b, c] : model.triangles) {
+  for (std::size_t t = 0; t < model.triangles.size(); ++t) {
+    if (!triangle_intact(model, state, t)) continue;
+    const auto& [a, b, c] = model.triangles[t];
     const Vec3 pa = state.get(a);
     const Vec3 area_normal = (state.get(b) - pa).cross(state.get(c) - pa);
     normals[a] += area_normal;

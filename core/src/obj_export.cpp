@@ -5,6 +5,7 @@
 
 #include "clothsim/atomic_file.h"
 #include "clothsim/cloth_mesh.h"
+#include "clothsim/tearing.h"
 
 namespace clothsim {
 
@@ -25,9 +26,13 @@ std::string cloth_to_obj(const ClothModel& model, const ClothState& state) {
     append(std::snprintf(line, sizeof line, "vn %.6f %.6f %.6f\n", nrm.x(), nrm.y(), nrm.z()));
   for (const Vec2& t : model.uv) append(std::snprintf(line, sizeof line, "vt %.6f %.6f\n", t.x(), t.y()));
   // OBJ indices start at 1; vertex, uv and normal share mass i's index.
-  for (const auto& [a, b, c] : model.triangles)
+  // Torn triangles are left out, so the exported cloth splits where it tore.
+  for (std::size_t t = 0; t < model.triangles.size(); ++t) {
+    if (!triangle_intact(model, state, t)) continue;
+    const auto& [a, b, c] = model.triangles[t];
     append(std::snprintf(line, sizeof line, "f %d/%d/%d %d/%d/%d %d/%d/%d\n", a + 1, a + 1, a + 1,
                          b + 1, b + 1, b + 1, c + 1, c + 1, c + 1));
+  }
   return out;
 }
 

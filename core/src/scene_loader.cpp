@@ -22,10 +22,10 @@ SceneError::SceneError(std::string file, std::string json_path, std::string mess
       message_(std::move(message)) {}
 
 double estimated_memory_bytes(double particles) {
-  // state 48 + model ~270 (rest positions, uv, flags, six spring families and
-  // the flat spring list, triangles) + workspace ~190 (family forces,
-  // corrections, hash), rounded up.
-  constexpr double bytes_per_particle = 512.0;
+  // state 96 (positions and the six spring masks) + model ~270 (rest
+  // positions, uv, flags, six spring families and the flat spring list,
+  // triangles) + workspace ~190 (family forces, corrections, hash), rounded up.
+  constexpr double bytes_per_particle = 560.0;
   return particles * bytes_per_particle;
 }
 
@@ -161,7 +161,7 @@ void read_cloth(const Reader& r, const json& c, Scene& scene) {
   r.reject_unknown_keys(c, path,
                         {"width", "height", "num_width_points", "num_height_points", "thickness",
                          "orientation", "pinned", "damping", "density", "ks", "enable_structural",
-                         "enable_shearing", "enable_bending"});
+                         "enable_shearing", "enable_bending", "tear_stretch"});
   ClothSpec& cloth = scene.cloth;
   SimParams& params = scene.params;
   cloth.width = r.positive(r.required(c, path, "width"), "cloth.width");
@@ -207,6 +207,14 @@ void read_cloth(const Reader& r, const json& c, Scene& scene) {
   if (c.contains("enable_structural")) params.enable_structural = r.boolean(c["enable_structural"], "cloth.enable_structural");
   if (c.contains("enable_shearing")) params.enable_shearing = r.boolean(c["enable_shearing"], "cloth.enable_shearing");
   if (c.contains("enable_bending")) params.enable_bending = r.boolean(c["enable_bending"], "cloth.enable_bending");
+  if (c.contains("tear_stretch")) {
+    // 0 is "never tears"; at or below 1 a spring would tear at rest
+    const double t = r.number(c["tear_stretch"], "cloth.tear_stretch");
+    if (!(t == 0.0 || t > 1.0))
+      r.fail("cloth.tear_stretch", "expected 0 (no tearing) or a number > 1 (x rest length), got " +
+                                       c["tear_stretch"].dump());
+    params.tear_stretch = t;
+  }
 }
 
 // A collider key holds one object or an array of them; calls read(obj, path) for each.

@@ -37,6 +37,9 @@ void SimParams::validate() const {
           "wind.drag_coefficient must be in [0, 10]");
   require(std::isfinite(wind.lift_coefficient) && wind.lift_coefficient >= 0 && wind.lift_coefficient <= 10,
           "wind.lift_coefficient must be in [0, 10]");
+  // <= 1 would tear the cloth at rest
+  require(tear_stretch == 0.0 || (std::isfinite(tear_stretch) && tear_stretch > 1.0),
+          "tear_stretch must be 0 (no tearing) or a finite number > 1 (x rest length)");
 }
 
 }  // namespace clothsim

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <string>
 
+#include "clothsim/tearing.h"
 #include "clothsim/wind.h"
 
 namespace clothsim {
@@ -68,7 +69,7 @@ void spring_forces(const ClothModel& model, const SimParams& params, const Cloth
     if (!params.spring_type_enabled(static_cast<int>(fam.type))) continue;
     Coords& force = ws.family_force[f];
     family_forces(state.position[0].data(), state.position[1].data(), state.position[2].data(), fam.offset,
-                  fam.rest_length.data(), fam.exists.data(), params.ks, force[0].data(), force[1].data(),
+                  fam.rest_length.data(), state.spring_alive[f].data(), params.ks, force[0].data(), force[1].data(),
                   force[2].data(), std::max(r.begin, static_cast<int>(fam.offset)), r.end);
   }
 }
@@ -343,8 +344,9 @@ void enforce_provot(const ClothModel& model, ClothState& state) {
   for (const SpringFamily& fam : model.spring_families) {
     const std::ptrdiff_t off = fam.offset;
     const double* rest = fam.rest_length.data();
-    for (int a = first_over_limit(x, y, z, off, rest, fam.exists.data(), static_cast<int>(off), n); a < n;
-         a = first_over_limit(x, y, z, off, rest, fam.exists.data(), a + 1, n)) {
+    const double* alive = state.spring_alive[&fam - model.spring_families.data()].data();  // torn: not held
+    for (int a = first_over_limit(x, y, z, off, rest, alive, static_cast<int>(off), n); a < n;
+         a = first_over_limit(x, y, z, off, rest, alive, a + 1, n)) {
       const int b = static_cast<int>(a - off);
       Vec3 pa = state.get(a), pb = state.get(b);
       provot_correct(pa, model.pinned[a], pb, model.pinned[b], rest[a]);
@@ -429,9 +431,11 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
       // push masses out of spheres and back over planes
       collide_range(model, colliders, state, mine);
       sync(prof.colliders);
-      // no spring longer than 1.1 rest length (sequential, see enforce_provot)
+      // springs past the tear limit break (docs/tearing.md), then no spring
+      // longer than 1.1 rest length (sequential, see enforce_provot)
 #pragma omp master
       {
+        if (params.tearing()) tear_springs(model, params, state);
         enforce_provot(model, state);
         state.time += params.dt();
         ++state.step_count;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "clothsim/cloth_mesh.h"
+#include "clothsim/tearing.h"
 
 namespace clothsim {
 namespace {
@@ -16,13 +17,13 @@ void push_vertex(std::vector<float>& v, const Vec3& p, const Vec3& n) {
 
 }  // namespace
 
-WireframeIndices build_wireframe_indices(const ClothModel& model) {
+WireframeIndices build_wireframe_indices(const ClothModel& model, const ClothState& state) {
   WireframeIndices w;
   w.indices.reserve(2 * model.spring_count());
   for (int type = 0; type < spring_type_count; ++type) {
     w.by_type[type].first = static_cast<std::uint32_t>(w.indices.size());
     for (std::size_t s = 0; s < model.spring_count(); ++s) {
-      if (static_cast<int>(model.spring_type[s]) != type) continue;
+      if (static_cast<int>(model.spring_type[s]) != type || !is_spring_alive(model, state, s)) continue;
       w.indices.push_back(static_cast<std::uint32_t>(model.spring_a[s]));
       w.indices.push_back(static_cast<std::uint32_t>(model.spring_b[s]));
     }
@@ -38,11 +39,12 @@ std::vector<IndexRange> enabled_ranges(const WireframeIndices& wireframe, const 
   return out;
 }
 
-std::vector<std::uint32_t> build_triangle_indices(const ClothModel& model) {
+std::vector<std::uint32_t> build_triangle_indices(const ClothModel& model, const ClothState& state) {
   std::vector<std::uint32_t> out;
   out.reserve(3 * model.triangles.size());
-  for (const auto& tri : model.triangles)
-    for (int corner : tri) out.push_back(static_cast<std::uint32_t>(corner));
+  for (std::size_t t = 0; t < model.triangles.size(); ++t)
+    if (triangle_intact(model, state, t))
+      for (int corner : model.triangles[t]) out.push_back(static_cast<std::uint32_t>(corner));
   return out;
 }
 

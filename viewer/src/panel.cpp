@@ -112,6 +112,8 @@ void Panel::draw_parameters(SimSession& session) {
     edited.gravity = Vec3(gravity[0], gravity[1], gravity[2]);
     changed = true;
   }
+  // 0 = never tears; springs already torn stay torn until restart (docs/tearing.md)
+  changed |= ImGui::InputDouble("Tear at (x rest, 0 off)", &edited.tear_stretch, 0.05, 0.5, "%.3f");
   bool self_collision = edited.self_collision != SelfCollisionMode::off;
   if (ImGui::Checkbox("Self-collision", &self_collision)) {
     edited.self_collision = self_collision ? SelfCollisionMode::point : SelfCollisionMode::off;
@@ -173,6 +175,7 @@ void Panel::draw_stats(const SimSession& session, bool paused) {
   ImGui::Text("%d masses, %zu springs", m.particle_count, m.spring_count());
   ImGui::Text("(%zu structural, %zu shearing, %zu bending)", m.spring_count(SpringType::structural),
               m.spring_count(SpringType::shearing), m.spring_count(SpringType::bending));
+  if (session.state().torn_springs > 0) ImGui::Text("%d springs torn", session.state().torn_springs);
   const StepProfile& p = s.stage_ms_per_frame;
   ImGui::Text("ms/frame: forces %.2f, integrate %.2f, self-coll. %.2f,", p.forces, p.integrate,
               p.self_collision);

@@ -66,16 +66,18 @@ void GpuMesh::set(const MeshData& mesh) {
   } else if (vertex_floats_ > 0) {
     glBufferSubData(GL_ARRAY_BUFFER, 0, vertex_floats_ * sizeof(float), mesh.vertices.data());
   }
+  set_indices(mesh.triangles, mesh.lines);
+}
+
+void GpuMesh::set_indices(const std::vector<std::uint32_t>& triangles, const std::vector<std::uint32_t>& lines) {
   // element buffers are bound through their VAOs
   glBindVertexArray(triangle_vao_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.triangles.size() * sizeof(std::uint32_t), mesh.triangles.data(),
-               GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, triangles.size() * sizeof(std::uint32_t), triangles.data(), GL_STATIC_DRAW);
   glBindVertexArray(line_vao_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, mesh.lines.size() * sizeof(std::uint32_t), mesh.lines.data(),
-               GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, lines.size() * sizeof(std::uint32_t), lines.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);
-  triangle_count_ = static_cast<GLsizei>(mesh.triangles.size());
-  line_count_ = static_cast<GLsizei>(mesh.lines.size());
+  triangle_count_ = static_cast<GLsizei>(triangles.size());
+  line_count_ = static_cast<GLsizei>(lines.size());
 }
 
 void GpuMesh::update_vertices(const std::vector<float>& vertices) {
@@ -109,10 +111,11 @@ Renderer::Renderer(const std::filesystem::path& shader_dir)
 
 void Renderer::set_scene(const ClothModel& model, const Colliders& colliders, const ClothState& state) {
   // the cloth: vertices now, triangles for the surface, springs by type for the wireframe
-  wireframe_indices_ = build_wireframe_indices(model);
+  wireframe_indices_ = build_wireframe_indices(model, state);
+  drawn_torn_springs_ = state.torn_springs;
   MeshData cloth;
   fill_cloth_vertices(model, state, normals_scratch_, cloth.vertices);
-  cloth.triangles = build_triangle_indices(model);
+  cloth.triangles = build_triangle_indices(model, state);
   cloth.lines = wireframe_indices_.indices;
   cloth_.set(cloth);
 
@@ -143,6 +146,12 @@ void Renderer::set_scene(const ClothModel& model, const Colliders& colliders, co
 void Renderer::update_cloth(const ClothModel& model, const ClothState& state) {
   fill_cloth_vertices(model, state, normals_scratch_, vertex_scratch_);
   cloth_.update_vertices(vertex_scratch_);
+  // torn springs only change at a tear (or a restart): the indices are rebuilt then, not every frame
+  if (state.torn_springs != drawn_torn_springs_) {
+    wireframe_indices_ = build_wireframe_indices(model, state);
+    cloth_.set_indices(build_triangle_indices(model, state), wireframe_indices_.indices);
+    drawn_torn_springs_ = state.torn_springs;
+  }
 }
 
 void Renderer::set_camera(ShaderProgram& program, const OrbitCamera& camera, double aspect) {

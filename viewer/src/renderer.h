@@ -28,6 +28,8 @@ class GpuMesh {
 
   // Replaces the whole mesh (scene changes only).
   void set(const MeshData& mesh);
+  // Replaces only the triangle and line indices (the cloth after springs tore).
+  void set_indices(const std::vector<std::uint32_t>& triangles, const std::vector<std::uint32_t>& lines);
   // Overwrites the vertices in place; `vertices` must have the size given to set().
   void update_vertices(const std::vector<float>& vertices);
   void draw_triangles() const;
@@ -46,6 +48,7 @@ class Renderer {
   explicit Renderer(const std::filesystem::path& shader_dir);
 
   void set_scene(const ClothModel& model, const Colliders& colliders, const ClothState& state);
+  // New positions and normals; new indices too when springs tore (or came back on restart).
   void update_cloth(const ClothModel& model, const ClothState& state);
   void draw(const OrbitCamera& camera, const SimParams& params, const Appearance& appearance,
             int framebuffer_width, int framebuffer_height);
@@ -59,6 +62,7 @@ class Renderer {
   std::vector<std::unique_ptr<GpuMesh>> shapes_;  // boxes, capsules, meshes, in world space
   std::vector<Sphere> spheres_;
   WireframeIndices wireframe_indices_;
+  int drawn_torn_springs_ = 0;  // state.torn_springs the index buffers were built for
   std::vector<Vec3> normals_scratch_;
   std::vector<float> vertex_scratch_;
   Vec3 light_position_{0, 3, 2};

@@ -7,8 +7,9 @@
 
 namespace clothsim {
 
-// Per-vertex normals: the area-weighted average of the normals of the
-// triangles around each mass, normalised (a zero sum gives (0, 1, 0)).
+// Per-vertex normals: the area-weighted average of the normals of the intact
+// triangles around each mass (torn ones are not drawn: tearing.h), normalised
+// (a zero sum gives (0, 1, 0)).
 // `normals` is resized to the particle count; reuse it to avoid allocating.
 void compute_vertex_normals(const ClothModel& model, const ClothState& state,
                             std::vector<Vec3>& normals);

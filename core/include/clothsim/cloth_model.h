@@ -35,13 +35,13 @@ struct SpringFamily {
   int dx = 0, dy = 0;              // grid step from a to b
   std::ptrdiff_t offset = 0;       // index(a) - index(b), always > 0
   std::vector<double> rest_length; // m, per slot a; 0 where there is no spring
-  std::vector<double> exists;      // 1 where slot a has a spring, else 0
+  std::vector<double> exists;      // 1 where slot a has a spring, else 0 (never changes: tearing
+                                   // clears ClothState::spring_alive instead)
 };
 
 // The six families, in the order the step and the spring list use:
 // structural left, structural above, shearing upper-left, shearing upper-right,
-// bending two left, bending two above.
-inline constexpr int spring_family_count = 6;
+// bending two left, bending two above (spring_family_count, cloth_state.h).
 
 struct ClothModel {
   int num_width_points = 0;

@@ -11,9 +11,17 @@ namespace clothsim {
 
 using Coords = std::array<std::vector<double>, 3>;  // [axis][particle], m
 
+// The six spring families of the grid (ClothModel::spring_families).
+inline constexpr int spring_family_count = 6;
+// Per family and slot, 1 where the spring is there and intact, 0 where it never
+// existed or has torn (docs/tearing.md); a factor in the step's sweeps.
+using SpringMasks = std::array<std::vector<double>, spring_family_count>;
+
 struct ClothState {
   Coords position;           // now
   Coords last_position;      // one step ago
+  SpringMasks spring_alive;  // starts as the model's `exists`; the tear stage clears slots
+  int torn_springs = 0;      // springs torn since the initial state
   double time = 0.0;         // s, simulated
   std::uint64_t step_count = 0;
 

@@ -1,6 +1,6 @@
 #pragma once
 // Wavefront OBJ export of the cloth mesh: vertex i is mass i (row-major grid
-// order), with normals, uvs and two triangles per grid cell.
+// order), with normals, uvs and two triangles per grid cell, less the torn ones.
 #include <filesystem>
 #include <string>
 

@@ -38,10 +38,14 @@ struct SimParams {
   Vec3 gravity{0.0, -9.8, 0.0};    // m/s^2
   SelfCollisionMode self_collision = SelfCollisionMode::point;
   Wind wind;
+  // A spring tears once longer than tear_stretch x its rest length (docs/tearing.md);
+  // 0 = the cloth never tears and the tear stage is skipped.
+  double tear_stretch = 0.0;
 
   // dt = 1 / frames_per_sec / simulation_steps (seconds).
   double dt() const { return 1.0 / frames_per_sec / simulation_steps; }
   bool spring_type_enabled(int type) const;
+  bool tearing() const { return tear_stretch > 0.0; }
 
   // Throws ParamError naming the first field out of range.
   void validate() const;

@@ -22,19 +22,19 @@ struct IndexRange {
   bool operator==(const IndexRange&) const = default;
 };
 
-// The spring list as GL_LINES indices, sorted by type so each type is one
-// contiguous range: the index buffer never changes, toggling a type only
-// changes which ranges are drawn.
+// The intact springs (tearing.h) as GL_LINES indices, sorted by type so each
+// type is one contiguous range: the index buffer changes only when springs
+// tear, toggling a type only changes which ranges are drawn.
 struct WireframeIndices {
   std::vector<std::uint32_t> indices;
   std::array<IndexRange, spring_type_count> by_type;
 };
-WireframeIndices build_wireframe_indices(const ClothModel& model);
+WireframeIndices build_wireframe_indices(const ClothModel& model, const ClothState& state);
 // The ranges of the spring types `params` enables, in type order.
 std::vector<IndexRange> enabled_ranges(const WireframeIndices& wireframe, const SimParams& params);
 
-// GL_TRIANGLES indices of the cloth surface.
-std::vector<std::uint32_t> build_triangle_indices(const ClothModel& model);
+// GL_TRIANGLES indices of the cloth surface: its intact triangles.
+std::vector<std::uint32_t> build_triangle_indices(const ClothModel& model, const ClothState& state);
 
 // Fills `vertices` (particle_count * floats_per_vertex floats) with the current
 // positions and per-vertex normals (compute_vertex_normals). `normals` is scratch;
