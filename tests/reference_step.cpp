@@ -5,12 +5,13 @@
 
 #include "clothsim/spatial_hash.h"
 #include "clothsim/step.h"
+#include "clothsim/tearing.h"
 #include "clothsim/wind.h"
 
 namespace clothsim::test {
 
 ReferenceState reference_initial_state(const ClothModel& model) {
-  return {model.rest_position, model.rest_position};
+  return {model.rest_position, model.rest_position, 0.0, std::vector<bool>(model.spring_count(), true)};
 }
 
 namespace {
@@ -63,7 +64,7 @@ void reference_step(const ClothModel& model, const Colliders& colliders, const S
   if (params.wind.enabled())
     for (int i = 0; i < n; ++i) force[i] = mass * params.gravity + wind[i];
   for (std::size_t k = 0; k < model.spring_count(); ++k) {
-    if (!params.spring_type_enabled(static_cast<int>(model.spring_type[k]))) continue;
+    if (!params.spring_type_enabled(static_cast<int>(model.spring_type[k])) || !s.spring_alive[k]) continue;
     const int a = model.spring_a[k], b = model.spring_b[k];
     const Vec3 ab = s.position[b] - s.position[a];
     const double len = std::sqrt(ab.x() * ab.x() + ab.y() * ab.y() + ab.z() * ab.z());
@@ -82,8 +83,16 @@ void reference_step(const ClothModel& model, const Colliders& colliders, const S
   if (params.self_collision != SelfCollisionMode::off) self_collide_reference(model, params, s, order);
   for (int i = 0; i < n; ++i)
     if (!model.pinned[i]) s.position[i] = collide_all(colliders, s.position[i], s.last_position[i]);
-  // Provot, in spring-list order
+  if (params.tearing()) {
+    for (std::size_t k = 0; k < model.spring_count(); ++k) {
+      const Vec3 ab = s.position[model.spring_b[k]] - s.position[model.spring_a[k]];
+      if (past_tear_limit(ab.x(), ab.y(), ab.z(), model.spring_rest_length[k], params.tear_stretch))
+        s.spring_alive[k] = false;
+    }
+  }
+  // Provot, in spring-list order, over the intact springs
   for (std::size_t k = 0; k < model.spring_count(); ++k) {
+    if (!s.spring_alive[k]) continue;
     const int a = model.spring_a[k], b = model.spring_b[k];
     provot_correct(s.position[a], model.pinned[a], s.position[b], model.pinned[b], model.spring_rest_length[k]);
   }

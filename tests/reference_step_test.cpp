@@ -4,6 +4,7 @@
 
 #include "clothsim/cloth_metrics.h"
 #include "clothsim/step.h"
+#include "clothsim/tearing.h"
 #include "reference_step.h"
 #include "test_support.h"
 
@@ -40,7 +41,29 @@ TEST_P(AgainstReference, OneSimulatedSecondAgrees) {
 
 INSTANTIATE_TEST_SUITE_P(SeedScenes, AgainstReference,
                          ::testing::Values("pinned2.json", "pinned4.json", "sphere.json", "plane.json",
-                                           "selfCollision.json", "wind.json"));
+                                           "selfCollision.json", "wind.json", "tear.json"));
+
+// The tear scene spring for spring: the same springs tear, at the same steps
+// (the positions above would drift apart at once otherwise), and the count agrees.
+TEST(AgainstReference, TearingBreaksTheSameSprings) {
+  Scene scene = test::shipped_scene("tear.json");
+  const ClothModel model = build_cloth_model(scene.cloth);
+  ClothState fast = model.initial_state();
+  test::ReferenceState ref = test::reference_initial_state(model);
+  StepWorkspace ws(model);
+  const int steps = scene.params.frames_per_sec * scene.params.simulation_steps;
+  for (int k = 0; k < steps; ++k) {
+    step(model, scene.colliders, scene.params, fast, ws);
+    test::reference_step(model, scene.colliders, scene.params, ref);
+  }
+  int torn = 0;
+  for (std::size_t k = 0; k < model.spring_count(); ++k) {
+    EXPECT_EQ(is_spring_alive(model, fast, k), ref.spring_alive[k]) << "spring " << k;
+    torn += !ref.spring_alive[k];
+  }
+  EXPECT_GT(torn, 0);
+  EXPECT_EQ(fast.torn_springs, torn);
+}
 
 TEST(AgainstReference, DisabledSpringTypesAgreeToo) {
   Scene scene = test::shipped_scene("pinned2.json");

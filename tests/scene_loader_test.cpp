@@ -148,7 +148,7 @@ TEST(SceneLoaderErrors, NonFiniteAndOutOfRangeValues) {
 
 TEST(SceneLoaderErrors, GridTooLargeForMemoryIsRefusedWithTheEstimate) {
   expect_error(R"({"cloth": {"width": 1, "height": 1, "num_width_points": 100000, "num_height_points": 100000}})",
-               "cloth.num_width_points", "a 100000 x 100000 grid needs about 4768.4 GiB, more than the limit of 2.0 GiB");
+               "cloth.num_width_points", "a 100000 x 100000 grid needs about 5215.4 GiB, more than the limit of 2.0 GiB");
 }
 
 TEST(SceneLoaderErrors, MalformedJson) {

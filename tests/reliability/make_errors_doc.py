@@ -74,6 +74,7 @@ SCENE_CASES = [
     ("Not an object at the top level", "top_array.json", "[1, 2, 3]"),
     ("NaN or Infinity literal (not JSON)", "nan.json",
      '{"cloth": {"width": NaN, "height": 1, "num_width_points": 4, "num_height_points": 3}}'),
+    ("Tear stretch not above 1", "tear_stretch.json", cloth('"tear_stretch": 0.9')),
     ("Wind speed negative", "wind_speed.json", scene('"wind": {"direction": [1, 0, 0], "speed": -2}')),
     ("Wind direction zero", "wind_direction.json", scene('"wind": {"direction": [0, 0, 0], "speed": 2}')),
     ("Box half extents not positive", "box.json",

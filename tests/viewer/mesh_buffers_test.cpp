@@ -6,6 +6,8 @@
 
 #include <set>
 
+#include "clothsim/tearing.h"
+
 using namespace clothsim;
 
 namespace {
@@ -56,7 +58,7 @@ TEST(MeshBuffers, FillingAgainReusesTheBuffers) {
 
 TEST(MeshBuffers, WireframeGroupsSpringsByType) {
   const ClothModel m = small_cloth();
-  const WireframeIndices w = build_wireframe_indices(m);
+  const WireframeIndices w = build_wireframe_indices(m, m.initial_state());
   ASSERT_EQ(w.indices.size(), 2 * m.spring_count());
   std::uint32_t next = 0;
   for (int type = 0; type < spring_type_count; ++type) {
@@ -75,7 +77,7 @@ TEST(MeshBuffers, WireframeGroupsSpringsByType) {
 
 TEST(MeshBuffers, EnabledRangesFollowTheToggles) {
   const ClothModel m = small_cloth();
-  const WireframeIndices w = build_wireframe_indices(m);
+  const WireframeIndices w = build_wireframe_indices(m, m.initial_state());
   SimParams p;
   EXPECT_EQ(enabled_ranges(w, p).size(), 3u);
   p.enable_shearing = false;
@@ -89,9 +91,32 @@ TEST(MeshBuffers, EnabledRangesFollowTheToggles) {
 
 TEST(MeshBuffers, TriangleIndicesCoverTheGrid) {
   const ClothModel m = small_cloth();
-  const auto t = build_triangle_indices(m);
+  const auto t = build_triangle_indices(m, m.initial_state());
   EXPECT_EQ(t.size(), 3u * 2 * (5 - 1) * (4 - 1));
   for (auto i : t) EXPECT_LT(i, std::uint32_t(m.particle_count));
+}
+
+// One torn structural spring inside the grid: its line leaves the wireframe,
+// and the two triangles it bounds (one each side) leave the surface.
+TEST(MeshBuffers, TornSpringLeavesTheWireframeAndItsTwoTrianglesTheSurface) {
+  const ClothModel m = small_cloth();
+  ClothState s = m.initial_state();
+  const int a = m.index(2, 1), b = m.index(1, 1);  // structural left, slot a
+  const SpringSlot slot = spring_slot(m, a, b);
+  ASSERT_TRUE(slot.valid());
+  s.spring_alive[slot.family][slot.slot] = 0.0;
+  s.torn_springs = 1;
+  const WireframeIndices w = build_wireframe_indices(m, s);
+  EXPECT_EQ(w.indices.size(), 2 * m.spring_count() - 2);
+  EXPECT_EQ(w.by_type[0].count, 2 * m.spring_count(SpringType::structural) - 2);
+  for (std::size_t k = 0; k < w.indices.size(); k += 2)
+    EXPECT_FALSE(w.indices[k] == std::uint32_t(a) && w.indices[k + 1] == std::uint32_t(b));
+  const auto t = build_triangle_indices(m, s);
+  EXPECT_EQ(t.size(), 3u * (2 * (5 - 1) * (4 - 1) - 2));
+  for (std::size_t k = 0; k < t.size(); k += 3) {
+    const std::set<std::uint32_t> corners{t[k], t[k + 1], t[k + 2]};
+    EXPECT_FALSE(corners.count(a) && corners.count(b));
+  }
 }
 
 TEST(MeshBuffers, SphereMeshIsOnTheUnitSphere) {
