@@ -113,6 +113,7 @@ void Renderer::set_scene(const ClothModel& model, const Colliders& colliders, co
   // the cloth: vertices now, triangles for the surface, springs by type for the wireframe
   wireframe_indices_ = build_wireframe_indices(model, state);
   drawn_torn_springs_ = state.torn_springs;
+  drawn_step_count_ = state.step_count;
   MeshData cloth;
   fill_cloth_vertices(model, state, normals_scratch_, cloth.vertices);
   cloth.triangles = build_triangle_indices(model, state);
@@ -146,12 +147,14 @@ void Renderer::set_scene(const ClothModel& model, const Colliders& colliders, co
 void Renderer::update_cloth(const ClothModel& model, const ClothState& state) {
   fill_cloth_vertices(model, state, normals_scratch_, vertex_scratch_);
   cloth_.update_vertices(vertex_scratch_);
-  // torn springs only change at a tear (or a restart): the indices are rebuilt then, not every frame
-  if (state.torn_springs != drawn_torn_springs_) {
+  // torn springs only change at a tear or a restart (the step count goes back): the
+  // indices are rebuilt then, not every frame
+  if (state.torn_springs != drawn_torn_springs_ || state.step_count < drawn_step_count_) {
     wireframe_indices_ = build_wireframe_indices(model, state);
     cloth_.set_indices(build_triangle_indices(model, state), wireframe_indices_.indices);
     drawn_torn_springs_ = state.torn_springs;
   }
+  drawn_step_count_ = state.step_count;
 }
 
 void Renderer::set_camera(ShaderProgram& program, const OrbitCamera& camera, double aspect) {

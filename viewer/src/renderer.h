@@ -2,6 +2,7 @@
 // Draws the cloth and the colliders in one of the three shading modes.
 // Static buffers (indices, collider meshes) are made when a scene is set; the
 // cloth's vertices are updated in place each frame with glBufferSubData.
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <vector>
@@ -62,7 +63,9 @@ class Renderer {
   std::vector<std::unique_ptr<GpuMesh>> shapes_;  // boxes, capsules, meshes, in world space
   std::vector<Sphere> spheres_;
   WireframeIndices wireframe_indices_;
-  int drawn_torn_springs_ = 0;  // state.torn_springs the index buffers were built for
+  // the state the index buffers were built for: rebuilt when springs tore or a restart went back
+  int drawn_torn_springs_ = 0;
+  std::uint64_t drawn_step_count_ = 0;
   std::vector<Vec3> normals_scratch_;
   std::vector<float> vertex_scratch_;
   Vec3 light_position_{0, 3, 2};
