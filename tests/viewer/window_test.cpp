@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <regex>
@@ -191,6 +192,48 @@ TEST(ViewerWindow, RestartRestoresTheStartPositions) {
   EXPECT_EQ(r.states[2].steps, 0u);
   EXPECT_EQ(r.states[2].hash, r.states[0].hash) << "R did not restore the start positions";
   EXPECT_EQ(fraction_different(PngImage::load(r.screenshots[0]), PngImage::load(r.screenshots[1]), 0), 0.0);
+}
+
+// tear.json after 46 frames: torn, the grey ball shows through the hole; with
+// tear_stretch 0 the same cloth drapes over it, all terracotta. R brings the
+// whole cloth back, to the pixel.
+TEST(ViewerWindow, TearSceneShowsTheBallThroughTheTornClothUntilRestart) {
+  REQUIRE_XVFB();
+  // shots of one frame are all saved after it is drawn: the restart gets a frame of its own
+  const std::string keys = " --frames 49 --keys '0:H,0:P,0:S,1:P,47:P,47:S,48:R,48:S'";
+  const ViewerRun torn = run_clothsim("-f '" + scene("tear") + "'" + keys);
+  ASSERT_EQ(torn.rc, 0) << describe(torn);
+  ASSERT_EQ(torn.screenshots.size(), 3u) << describe(torn);
+  // loaded now: the second run reuses (and clears) this test's directory
+  const PngImage start = PngImage::load(torn.screenshots[0]), hole = PngImage::load(torn.screenshots[1]),
+                 restarted = PngImage::load(torn.screenshots[2]);
+  const fs::path intact_scene = fs::path(CLOTHSIM_TEST_OUT_DIR) / "tear_off.json";
+  std::string text = read_file(scene("tear"));
+  const std::string on = "\"tear_stretch\": 1.08";
+  ASSERT_NE(text.find(on), std::string::npos);
+  text.replace(text.find(on), on.size(), "\"tear_stretch\": 0");
+  std::ofstream(intact_scene) << text;
+  const ViewerRun intact = run_clothsim("-f '" + intact_scene.string() + "'" + keys);
+  ASSERT_EQ(intact.rc, 0) << describe(intact);
+  ASSERT_EQ(intact.screenshots.size(), 3u) << describe(intact);
+  const PngImage draped = PngImage::load(intact.screenshots[1]);
+  // where the ball's top is seen (x 440..590, y 420..480 of 1024 x 800): cloth colour, or not
+  auto cloth_over_ball = [](const PngImage& img) {
+    int red = 0, all = 0;
+    for (int y = 420; y < 480; ++y)
+      for (int x = 440; x < 590; ++x, ++all) {
+        const auto c = img.at(x, y);
+        red += c[0] > c[1] + 40 && c[0] > c[2] + 40;
+      }
+    return double(red) / all;
+  };
+  const double torn_over = cloth_over_ball(hole), intact_over = cloth_over_ball(draped);
+  std::printf("cloth colour over the ball: %.3f torn, %.3f intact; in the whole image %.3f torn, %.3f intact\n",
+              torn_over, intact_over, fraction_dominated_by(hole, 0, 40), fraction_dominated_by(draped, 0, 40));
+  EXPECT_GT(intact_over, 0.9) << "the intact cloth should cover the ball";
+  EXPECT_LT(torn_over, 0.6) << "no hole over the ball";
+  EXPECT_GT(fraction_dominated_by(hole, 0, 40), 0.05) << "the torn cloth should still cover much of the view";
+  EXPECT_EQ(fraction_different(start, restarted, 0), 0.0) << "R did not bring the torn triangles back";
 }
 
 TEST(ViewerWindow, RecordSavesEveryFrame) {
