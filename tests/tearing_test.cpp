@@ -117,6 +117,14 @@ TEST(Tearing, ATornSpringIsNotCountedTwice) {
   EXPECT_EQ(t.state.torn_springs, 1);
 }
 
+TEST(Tearing, MaxStretchLooksOnlyAtIntactSprings) {
+  TwoMasses t;
+  t.place(1.6);
+  EXPECT_DOUBLE_EQ(max_stretch(t.model, t.state), 1.6);
+  tear_springs(t.model, t.params, t.state);
+  EXPECT_EQ(max_stretch(t.model, t.state), 0.0);  // no spring left
+}
+
 TEST(Tearing, OffTearsNothing) {
   TwoMasses t;
   t.params.tear_stretch = 0;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "clothsim/tearing.h"
+
 namespace clothsim {
 
 Vec3 centroid(const ClothState& state) {
@@ -22,7 +24,7 @@ double max_stretch(const ClothModel& model, const ClothState& state) {
   double worst = 0.0;
   for (std::size_t s = 0; s < model.spring_count(); ++s) {
     const double rest = model.spring_rest_length[s];
-    if (rest <= 0.0) continue;
+    if (rest <= 0.0 || !is_spring_alive(model, state, s)) continue;  // a torn spring holds nothing
     const double len = (state.get(model.spring_a[s]) - state.get(model.spring_b[s])).norm();
     // NaN compares false: report it rather than hide it
     if (!(len / rest <= worst)) worst = len / rest;

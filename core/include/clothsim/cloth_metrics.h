@@ -8,7 +8,7 @@ namespace clothsim {
 
 Vec3 centroid(const ClothState& state);
 Vec3 lowest_point(const ClothState& state);  // the mass with the smallest y
-// Largest spring length over rest length, over every spring of the model.
+// Largest spring length over rest length, over every intact spring (torn ones: tearing.h).
 double max_stretch(const ClothModel& model, const ClothState& state);
 bool all_finite(const ClothState& state);
 // Sum of 1/2 m v^2 with v = (x - last) / dt (J).
