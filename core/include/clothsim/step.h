@@ -46,7 +46,8 @@ struct Instability {
 };
 
 // Advances `state` by params.dt(): spring, wind and external forces, damped Verlet,
-// self-collision, collisions with shapes, then the Provot constraint.
+// self-collision, collisions with shapes, tearing (when params.tearing(): tearing.h),
+// then the Provot constraint.
 void step(const ClothModel& model, const Colliders& colliders, const SimParams& params,
           ClothState& state, StepWorkspace& workspace);
 
