@@ -74,6 +74,7 @@ SCENE_CASES = [
     ("Not an object at the top level", "top_array.json", "[1, 2, 3]"),
     ("NaN or Infinity literal (not JSON)", "nan.json",
      '{"cloth": {"width": NaN, "height": 1, "num_width_points": 4, "num_height_points": 3}}'),
+    ("Tear stretch not above 1", "tear_stretch.json", cloth('"tear_stretch": 0.9')),
     ("Wind speed negative", "wind_speed.json", scene('"wind": {"direction": [1, 0, 0], "speed": -2}')),
     ("Wind direction zero", "wind_direction.json", scene('"wind": {"direction": [0, 0, 0], "speed": 2}')),
     ("Box half extents not positive", "box.json",
@@ -190,7 +191,7 @@ def main():
                "only as a decimal too large for a double (`1e999`); every number is still checked "
                "with `std::isfinite`.\n")
     out.append("The memory estimate is `estimated_memory_bytes()` in `core/include/clothsim/scene.h` "
-               "(512 bytes per mass for model, state and workspace); grids above 2 GiB are refused "
+               "(560 bytes per mass for model, state and workspace); grids above 2 GiB are refused "
                "before anything is allocated.\n")
     out.append("## Output files and options\n")
     out.append("Every file is written to `NAME.tmp` and renamed over `NAME` when complete, so an "
