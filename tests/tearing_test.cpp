@@ -220,9 +220,11 @@ TEST(Tearing, ObjOfATornClothHasFewerFaces) {
   EXPECT_EQ(count_faces(obj), 6);
   // OBJ vertices are 1-based: masses 4 and 5 are "5/" and "6/"
   std::istringstream in(obj);
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("f ", 0) == 0)
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("f ", 0) == 0) {
       EXPECT_FALSE(line.find(" 5/") != std::string::npos && line.find(" 6/") != std::string::npos) << line;
+    }
+  }
 }
 
 // A 2 x 2 grid: triangle 0 = (0, 2, 1) flat, triangle 1 = (1, 2, 3) tilted by
