@@ -14,6 +14,9 @@ add_library(clothsim_core
   src/bvh.cpp
   src/obj_loader.cpp
   src/mesh_collider.cpp
+  src/triangle_collision.cpp
+  src/robust_self_collision.cpp
+  src/crossings.cpp
 )
 target_include_directories(clothsim_core PUBLIC include)
 target_link_libraries(clothsim_core

@@ -332,7 +332,8 @@ void read_simulation_keys(const Reader& r, const json& root, Scene& scene) {
     const json& sc = root["self_collision"];
     if (sc == true || sc == "point") params.self_collision = SelfCollisionMode::point;
     else if (sc == false || sc == "off") params.self_collision = SelfCollisionMode::off;
-    else r.fail("self_collision", "expected true, false, \"off\" or \"point\", got " + describe(sc));
+    else if (sc == "robust") params.self_collision = SelfCollisionMode::robust;
+    else r.fail("self_collision", "expected true, false, \"off\", \"point\" or \"robust\", got " + describe(sc));
   }
 }
 

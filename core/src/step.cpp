@@ -241,7 +241,7 @@ void collide_range(const ClothModel& model, const Colliders& colliders, ClothSta
 
 }  // namespace
 
-StepWorkspace::StepWorkspace(const ClothModel& model) {
+StepWorkspace::StepWorkspace(const ClothModel& model) : robust(model) {
   // Padded by the largest offset so the Verlet gather can read slot
   // p + offset without a bounds test: the padding stays zero.
   const std::size_t padded = model.particle_count + max_family_offset(model);
@@ -285,6 +285,7 @@ void self_collide(const ClothModel& model, const SimParams& params, ClothState& 
   if (params.self_collision == SelfCollisionMode::off) return;
   ws.hash.build(state.position, model.hash_box_size());
   self_collide_buckets(model, params, state, ws, {0, ws.hash.bucket_count()});
+  if (params.self_collision == SelfCollisionMode::robust) robust_self_collide(model, params, state, ws.robust);
 }
 
 void collide_objects(const ClothModel& model, const Colliders& colliders, ClothState& state,
@@ -413,6 +414,11 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
         ws.hash.sort_by_bucket(state.position);
 #pragma omp barrier
         self_collide_buckets(model, params, state, ws, my_buckets);
+        if (params.self_collision == SelfCollisionMode::robust) {  // one thread: contacts chain (Gauss-Seidel)
+#pragma omp barrier
+#pragma omp master
+          robust_self_collide(model, params, state, ws.robust);
+        }
         sync(prof.self_collision);
       }
       // push masses out of spheres and back over planes

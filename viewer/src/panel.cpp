@@ -112,9 +112,10 @@ void Panel::draw_parameters(SimSession& session) {
     edited.gravity = Vec3(gravity[0], gravity[1], gravity[2]);
     changed = true;
   }
-  bool self_collision = edited.self_collision != SelfCollisionMode::off;
-  if (ImGui::Checkbox("Self-collision", &self_collision)) {
-    edited.self_collision = self_collision ? SelfCollisionMode::point : SelfCollisionMode::off;
+  // off / point (the assignment's) / robust (no vertex through a triangle): docs/self-collision.md
+  int self_collision = static_cast<int>(edited.self_collision);
+  if (ImGui::Combo("Self-collision", &self_collision, "off\0point\0robust\0")) {
+    edited.self_collision = static_cast<SelfCollisionMode>(self_collision);
     changed = true;
   }
 

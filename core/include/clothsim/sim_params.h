@@ -9,6 +9,7 @@ namespace clothsim {
 enum class SelfCollisionMode : std::uint8_t {
   off = 0,
   point = 1,  // the assignment's same-box point test (Part 4)
+  robust = 2, // the point test, then no vertex through a triangle (docs/self-collision.md)
 };
 
 // The air the cloth moves through (docs/wind.md). A mean flow

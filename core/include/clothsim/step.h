@@ -8,6 +8,7 @@
 #include "clothsim/cloth_model.h"
 #include "clothsim/cloth_state.h"
 #include "clothsim/colliders.h"
+#include "clothsim/robust_self_collision.h"
 #include "clothsim/sim_params.h"
 #include "clothsim/spatial_hash.h"
 
@@ -33,6 +34,7 @@ struct StepWorkspace {
   Coords push_sum;                 // m, self-collision pushes summed per hash entry slot
   std::vector<int> push_count;     // pushes per hash entry slot
   SpatialHash hash;
+  RobustSelfCollisionWorkspace robust;  // SelfCollisionMode::robust's hash
   StepProfile profile;
   int threads = 0;  // 0 = OpenMP's default; 1 = single thread
 };
