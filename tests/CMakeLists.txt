@@ -17,9 +17,12 @@ set(CORE_TESTS
   collider_shapes_test
   obj_loader_test
   wind_test
+  triangle_collision_test
+  crossings_test
+  robust_self_collision_test
 )
 # Minutes under the sanitizers: the sanitizer run leaves these out (label slow).
-set(SLOW_TESTS reference_step_test scenes_end_to_end_test)
+set(SLOW_TESTS reference_step_test scenes_end_to_end_test robust_self_collision_test)
 # ctest runs tests side by side: one OpenMP thread each, waiting without
 # spinning, unless a test asks for threads itself.
 set(TEST_ENV "CLOTHSIM_SCENE_DIR=${CMAKE_SOURCE_DIR}/scene;OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")

@@ -64,6 +64,18 @@ TEST(SceneLoader, EveryShippedSceneLoadsAndBuilds) {
   EXPECT_GE(count, 8);
 }
 
+TEST(SceneLoader, SelfCollisionModes) {
+  const std::pair<const char*, SelfCollisionMode> cases[] = {
+      {"true", SelfCollisionMode::point},  {"false", SelfCollisionMode::off},
+      {"\"point\"", SelfCollisionMode::point}, {"\"off\"", SelfCollisionMode::off},
+      {"\"robust\"", SelfCollisionMode::robust}};
+  for (const auto& [value, mode] : cases)
+    EXPECT_EQ(parse_scene(with_cloth(std::string(", \"self_collision\": ") + value), "x.json").params.self_collision,
+              mode)
+        << value;
+  EXPECT_EQ(parse_scene(with_cloth(""), "x.json").params.self_collision, SelfCollisionMode::point);  // default
+}
+
 TEST(SceneLoader, ArraysOfCollidersAndSimulationKeys) {
   const Scene s = parse_scene(with_cloth(R"(,
     "sphere": [{"origin": [0, 0, 0], "radius": 0.1}, {"origin": [1, 0, 0], "radius": 0.2, "friction": 1}],
@@ -106,7 +118,9 @@ TEST(SceneLoaderErrors, WrongTypes) {
   expect_error(with_cloth(R"(, "sphere": {"origin": [0,0], "radius": 1})"), "sphere.origin",
                "expected an array of 3 numbers");
   expect_error(with_cloth(R"(, "gravity": [0, "down", 0])"), "gravity[1]", "expected a number");
-  expect_error(with_cloth(R"(, "self_collision": "sometimes")"), "self_collision", "expected true, false");
+  expect_error(with_cloth(R"(, "self_collision": "sometimes")"), "self_collision",
+               "expected true, false, \"off\", \"point\" or \"robust\", got string \"sometimes\"");
+  expect_error(with_cloth(R"(, "self_collision": 2)"), "self_collision", "expected true, false");
   expect_error(with_cloth(R"(, "seed": -1)"), "seed", "expected a whole number >= 0");
   expect_error(R"([1, 2])", "", "expected a JSON object at the top level");
 }

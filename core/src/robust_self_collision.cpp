@@ -26,29 +26,41 @@ void add(ClothState& state, int i, const Vec3& move) {
 }
 
 // One triangle's planes at the start and end of the step and its end edges,
-// for a first look that rejects most masses with a few dot products: a mass
-// that stays on its side, further than the gap or not over the triangle, has
-// no contact (vertex_triangle_contact would say so, up to rounding).
+// for a first look that rejects most masses with a few dot products (up to
+// rounding, vertex_triangle_contact would find no contact for them):
+// - a mass that stays on its side, further than the gap or not over the triangle;
+// - a mass that changed side (or lies in the plane, as the cloth's own
+//   neighbours do when it lies flat) so far outside an edge that it cannot
+//   have been over the triangle during the step: it moved at most
+//   |p1 - p0| and the edge at most the largest corner move.
 struct TriangleFrame {
   TriangleFrame(const ClothState& state, const std::array<int, 3>& tri) {
     a0 = state.get_last(tri[0]);
     u0 = (state.get_last(tri[1]) - a0).cross(state.get_last(tri[2]) - a0).normalized();
-    for (int k = 0; k < 3; ++k) corner[k] = state.get(tri[k]);
+    corner_move = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      corner[k] = state.get(tri[k]);
+      corner_move = std::max(corner_move, (corner[k] - state.get_last(tri[k])).norm());
+    }
     u1 = (corner[1] - corner[0]).cross(corner[2] - corner[0]).normalized();
-    for (int k = 0; k < 3; ++k) inward[k] = u1.cross(corner[(k + 1) % 3] - corner[k]);
+    for (int k = 0; k < 3; ++k) inward[k] = u1.cross(corner[(k + 1) % 3] - corner[k]).normalized();
+  }
+  // How far p lies outside the triangle's end edges (<= 0: over the triangle).
+  double outside(const Vec3& p) const {
+    double d = 0.0;
+    for (int k = 0; k < 3; ++k) d = std::max(d, -(p - corner[k]).dot(inward[k]));
+    return d;
   }
   bool may_touch(const Vec3& p0, const Vec3& p1, double gap) const {
     const double h0 = (p0 - a0).dot(u0), h1 = (p1 - corner[0]).dot(u1);
     const bool same_side = (h0 > 0.0 && h1 > 0.0) || (h0 < 0.0 && h1 < 0.0);
-    if (!same_side) return true;  // crossed, or on the plane: the swept test decides
-    if (std::abs(h1) >= gap) return false;
-    for (int k = 0; k < 3; ++k)
-      if ((p1 - corner[k]).dot(inward[k]) < 0.0) return false;  // projects outside edge k
-    return true;
+    if (same_side) return std::abs(h1) < gap && !(outside(p1) > 0.0);
+    return !(outside(p1) > (p1 - p0).norm() + corner_move);
   }
   Vec3 a0, u0, u1;
   Vec3 corner[3];
-  Vec3 inward[3];  // in the end plane, perpendicular to edge k, pointing into the triangle
+  Vec3 inward[3];  // unit, in the end plane, perpendicular to edge k, pointing into the triangle
+  double corner_move;  // m, the largest move of a corner this step
 };
 
 // The contact of mass v with triangle tri, applied at once. Returns whether anything moved.
