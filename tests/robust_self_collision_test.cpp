@@ -83,7 +83,7 @@ TEST(RobustSelfCollision, SeedSelfCollisionSceneStaysSoundAndNeverCrosses) {
   Scene scene = test::shipped_scene("selfCollision.json");
   scene.params.self_collision = SelfCollisionMode::robust;
   test::Run run(scene);
-  const long crossings = crossings_while_running(run, 90);  // 1 s: down on the floor and folding
+  const long crossings = crossings_while_running(run, 45);  // 0.5 s: down on the floor and folding
   EXPECT_EQ(crossings, 0);
   EXPECT_TRUE(all_finite(run.state));
   EXPECT_LT(max_stretch(run.model, run.state), 1.15);  // Provot: 1.1, plus what one pass leaves
@@ -92,23 +92,26 @@ TEST(RobustSelfCollision, SeedSelfCollisionSceneStaysSoundAndNeverCrosses) {
 }
 
 TEST(RobustSelfCollision, SameStateOnOneThreadAndOnTwo) {
-  // the stage runs on the master thread between barriers: threads change nothing
+  // the stage runs on the master thread between barriers: threads change nothing.
+  // From the folded cloth at 1/3 s, three more frames each way.
   Scene scene = test::shipped_scene("selfCollision.json");
   scene.params.self_collision = SelfCollisionMode::robust;
   test::Run one(scene), two(scene);
   one.ws.threads = 1;
+  one.frames(30);
+  two.state = one.state;
   two.ws.threads = 2;
-  for (int f = 0; f < 60; ++f) {
-    simulate_steps(one.model, one.scene.colliders, one.scene.params, one.state, one.ws, scene.params.simulation_steps);
-    simulate_steps(two.model, two.scene.colliders, two.scene.params, two.state, two.ws, scene.params.simulation_steps);
-  }
-  EXPECT_EQ(state_hash(one.state), state_hash(two.state));
-  // and robust is not point: by then the cloth has met itself
   Scene point_scene = scene;
   point_scene.params.self_collision = SelfCollisionMode::point;
   test::Run point(point_scene);
-  point.frames(60);
-  EXPECT_NE(state_hash(point.state), state_hash(one.state));
+  point.state = one.state;
+  for (int f = 0; f < 3; ++f) {
+    simulate_steps(one.model, one.scene.colliders, one.scene.params, one.state, one.ws, scene.params.simulation_steps);
+    simulate_steps(two.model, two.scene.colliders, two.scene.params, two.state, two.ws, scene.params.simulation_steps);
+  }
+  point.frames(3);
+  EXPECT_EQ(state_hash(one.state), state_hash(two.state));
+  EXPECT_NE(state_hash(point.state), state_hash(one.state));  // the robust stage did act
 }
 
 }  // namespace

@@ -95,6 +95,10 @@ void robust_self_collide(const ClothModel& model, const SimParams& params, Cloth
   const double reach = 2.0 * gap + 2.0 * std::sqrt(max_move2);
   const Vec3 box3 = Vec3::Constant(ws.box);
   ws.vertex_hash.build(state.position, box3);
+  const int* entries = ws.vertex_hash.entries().data();
+  const double* hx = ws.vertex_hash.sorted_position()[0].data();
+  const double* hy = ws.vertex_hash.sorted_position()[1].data();
+  const double* hz = ws.vertex_hash.sorted_position()[2].data();
   // Triangles two at a time (a grid cell's pair): one hash query serves both.
   const int triangle_count = static_cast<int>(model.triangles.size());
   for (int first = 0; first < triangle_count; first += 2) {
@@ -128,6 +132,15 @@ void robust_self_collide(const ClothModel& model, const SimParams& params, Cloth
         }
       }
     };
+    // first by the position at build, read in bucket order: the mass's path
+    // lies within the largest move (and its pushes so far) of it
+    const Vec3 hashed_lo = query.lo.array() - reach, hashed_hi = query.hi.array() + reach;
+    auto visit_entry = [&](int e) {
+      if (hx[e] < hashed_lo.x() || hx[e] > hashed_hi.x() || hy[e] < hashed_lo.y() || hy[e] > hashed_hi.y() ||
+          hz[e] < hashed_lo.z() || hz[e] > hashed_hi.z())
+        return;
+      visit(entries[e]);
+    };
     const Vec3 lo = ((query.lo.array() - reach) / ws.box).floor(), hi = ((query.hi.array() + reach) / ws.box).floor();
     const Vec3 span = hi - lo + Vec3::Ones();
     if (span.prod() > n) {  // a huge query: every mass is cheaper than every box
@@ -137,8 +150,8 @@ void robust_self_collide(const ClothModel& model, const SimParams& params, Cloth
     for (double z = lo.z(); z <= hi.z(); ++z)
       for (double y = lo.y(); y <= hi.y(); ++y)
         for (double x = lo.x(); x <= hi.x(); ++x)
-          ws.vertex_hash.for_each_in_box(cell_key((x + 0.5) * ws.box, (y + 0.5) * ws.box, (z + 0.5) * ws.box, box3),
-                                         visit);
+          ws.vertex_hash.for_each_entry_in_box(
+              cell_key((x + 0.5) * ws.box, (y + 0.5) * ws.box, (z + 0.5) * ws.box, box3), visit_entry);
   }
 }
 

@@ -49,12 +49,13 @@ class SpatialHash {
     }
   }
 
-  // Calls fn(j) for every mass j whose box has key k, in increasing order.
+  // Calls fn(e) for every entry e whose mass (entries()[e], position at build
+  // sorted_position()[axis][e]) lies in the box with key k, in increasing order.
   template <class Fn>
-  void for_each_in_box(CellKey k, Fn&& fn) const {
+  void for_each_entry_in_box(CellKey k, Fn&& fn) const {
     const std::uint32_t b = bucket(k);
     for (int e = cell_start_[b]; e < cell_start_[b + 1]; ++e)
-      if (sorted_key_[e] == k) fn(entries_[e]);
+      if (sorted_key_[e] == k) fn(e);
   }
 
  private:
