@@ -70,6 +70,15 @@ class SpatialHash {
     }
   }
 
+  // Calls fn(e) for every entry e whose mass (entries()[e], position at build
+  // sorted_position()[axis][e]) lies in the box with key k, in increasing order.
+  template <class Fn>
+  void for_each_entry_in_box(CellKey k, Fn&& fn) const {
+    const std::uint32_t b = bucket(k);
+    for (int e = bucket_start(b); e < bucket_start(b + 1); ++e)
+      if (sorted_key_[e] == k) fn(e);
+  }
+
  private:
   std::uint32_t bucket(CellKey key) const;
 
