@@ -14,6 +14,7 @@ add_library(clothsim_core
   src/bvh.cpp
   src/obj_loader.cpp
   src/mesh_collider.cpp
+  src/motion.cpp
 )
 target_include_directories(clothsim_core PUBLIC include)
 target_link_libraries(clothsim_core

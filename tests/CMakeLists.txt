@@ -17,6 +17,7 @@ set(CORE_TESTS
   collider_shapes_test
   obj_loader_test
   wind_test
+  motion_test
 )
 # Minutes under the sanitizers: the sanitizer run leaves these out (label slow).
 set(SLOW_TESTS reference_step_test scenes_end_to_end_test)

@@ -112,7 +112,7 @@ TEST(ShapeSceneKeys, BadValuesNameTheJsonPath) {
   EXPECT_EQ(err(R"("box": [{"center": [0, 0, 0], "half_extents": [1, 1, 1], "friction": 1.5}])"),
             "box[0].friction: expected a number in [0, 1], got 1.5");
   EXPECT_EQ(err(R"("box": {"center": [0, 0, 0], "half_extents": [1, 1, 1], "rotation": [0, 0, 0]})"),
-            "box.rotation: unknown key (expected one of: center, half_extents, rotation_deg, friction)");
+            "box.rotation: unknown key (expected one of: center, half_extents, rotation_deg, friction, motion)");
   EXPECT_EQ(err(R"("box": {"half_extents": [1, 1, 1]})"), "box.center: missing required key");
   EXPECT_EQ(err(R"("capsule": {"a": [0, 0, 0], "b": [1, 0, 0], "radius": -1})"),
             "capsule.radius: expected a number > 0, got -1");

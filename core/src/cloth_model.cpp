@@ -125,6 +125,11 @@ Vec3 ClothModel::hash_box_size() const {
   return {w, h, std::max(w, h)};
 }
 
+void ClothModel::set_pinned(int i, bool pin) {
+  pinned.at(i) = pin ? 1 : 0;
+  free_weight.at(i) = pin ? 0.0 : 1.0;
+}
+
 ClothState ClothModel::initial_state() const {
   ClothState s;
   for (int axis = 0; axis < 3; ++axis) {

@@ -153,6 +153,57 @@ class Reader {
   std::string file_;
 };
 
+// A non-zero vector, normalised.
+Vec3 unit_vector(const Reader& r, const json& v, const std::string& path) {
+  const Vec3 d = r.vec3(v, path);
+  if (!(d.norm() > 1e-12)) r.fail(path, "expected a non-zero vector, got " + v.dump());
+  return d.normalized();
+}
+
+constexpr double pi = 3.14159265358979323846;
+
+// "motion": {"velocity": [..], "oscillation": {"amplitude": [..], "period": s, "phase_deg": d},
+//            "circle": {"radius": m, "period": s, "axis": [..]}, "spin": {"axis": [..], "degrees_per_second": d}}
+// every part optional (docs/motion.md).
+Motion read_motion(const Reader& r, const json& m, const std::string& path) {
+  r.require_object(m, path);
+  r.reject_unknown_keys(m, path, {"velocity", "oscillation", "circle", "spin"});
+  Motion motion;
+  if (m.contains("velocity")) motion.velocity = r.vec3(m["velocity"], path + ".velocity");
+  if (m.contains("oscillation")) {
+    const std::string p = path + ".oscillation";
+    const json& o = m["oscillation"];
+    r.require_object(o, p);
+    r.reject_unknown_keys(o, p, {"amplitude", "period", "phase_deg"});
+    motion.oscillation_amplitude = r.vec3(r.required(o, p, "amplitude"), p + ".amplitude");
+    motion.oscillation_period = r.positive(r.required(o, p, "period"), p + ".period");
+    if (o.contains("phase_deg")) motion.oscillation_phase = r.number(o["phase_deg"], p + ".phase_deg") * pi / 180.0;
+  }
+  if (m.contains("circle")) {
+    const std::string p = path + ".circle";
+    const json& c = m["circle"];
+    r.require_object(c, p);
+    r.reject_unknown_keys(c, p, {"radius", "period", "axis"});
+    motion.circle_radius = r.positive(r.required(c, p, "radius"), p + ".radius");
+    motion.circle_period = r.positive(r.required(c, p, "period"), p + ".period");
+    if (c.contains("axis")) motion.circle_axis = unit_vector(r, c["axis"], p + ".axis");
+  }
+  if (m.contains("spin")) {
+    const std::string p = path + ".spin";
+    const json& sp = m["spin"];
+    r.require_object(sp, p);
+    r.reject_unknown_keys(sp, p, {"axis", "degrees_per_second"});
+    motion.spin_axis = unit_vector(r, r.required(sp, p, "axis"), p + ".axis");
+    motion.spin_rate = r.number_in(r.required(sp, p, "degrees_per_second"), p + ".degrees_per_second", -1e6, 1e6,
+                                   "in [-1e6, 1e6]") * pi / 180.0;
+  }
+  return motion;
+}
+
+Motion optional_motion(const Reader& r, const json& obj, const std::string& path) {
+  return obj.contains("motion") ? read_motion(r, obj["motion"], path + ".motion") : Motion{};
+}
+
 constexpr long long max_points_per_side = 100000;
 
 void read_cloth(const Reader& r, const json& c, Scene& scene) {
@@ -225,27 +276,29 @@ void for_each_object(const Reader& r, const json& v, const std::string& key, Rea
 }
 
 Sphere read_sphere(const Reader& r, const json& s, const std::string& path) {
-  r.reject_unknown_keys(s, path, {"origin", "radius", "friction"});
+  r.reject_unknown_keys(s, path, {"origin", "radius", "friction", "motion"});
   Sphere sphere;
   sphere.origin = r.vec3(r.required(s, path, "origin"), path + ".origin");
   sphere.radius = r.positive(r.required(s, path, "radius"), path + ".radius");
   sphere.friction = r.friction(s, path);
+  sphere.motion = optional_motion(r, s, path);
   return sphere;
 }
 
 Plane read_plane(const Reader& r, const json& p, const std::string& path) {
-  r.reject_unknown_keys(p, path, {"point", "normal", "friction"});
+  r.reject_unknown_keys(p, path, {"point", "normal", "friction", "motion"});
   Plane plane;
   plane.point = r.vec3(r.required(p, path, "point"), path + ".point");
   const Vec3 normal = r.vec3(r.required(p, path, "normal"), path + ".normal");
   if (!(normal.norm() > 1e-12)) r.fail(path + ".normal", "expected a non-zero vector, got [0, 0, 0]");
   plane.normal = normal.normalized();
   plane.friction = r.friction(p, path);
+  plane.motion = optional_motion(r, p, path);
   return plane;
 }
 
 Box read_box(const Reader& r, const json& b, const std::string& path) {
-  r.reject_unknown_keys(b, path, {"center", "half_extents", "rotation_deg", "friction"});
+  r.reject_unknown_keys(b, path, {"center", "half_extents", "rotation_deg", "friction", "motion"});
   Box box;
   box.center = r.vec3(r.required(b, path, "center"), path + ".center");
   const std::string half_path = path + ".half_extents";
@@ -255,16 +308,18 @@ Box read_box(const Reader& r, const json& b, const std::string& path) {
   if (b.contains("rotation_deg"))
     box.rotation = rotation_from_degrees(r.vec3(b["rotation_deg"], path + ".rotation_deg"));
   box.friction = r.friction(b, path);
+  box.motion = optional_motion(r, b, path);
   return box;
 }
 
 Capsule read_capsule(const Reader& r, const json& c, const std::string& path) {
-  r.reject_unknown_keys(c, path, {"a", "b", "radius", "friction"});
+  r.reject_unknown_keys(c, path, {"a", "b", "radius", "friction", "motion"});
   Capsule capsule;
   capsule.a = r.vec3(r.required(c, path, "a"), path + ".a");
   capsule.b = r.vec3(r.required(c, path, "b"), path + ".b");  // a == b is a sphere
   capsule.radius = r.positive(r.required(c, path, "radius"), path + ".radius");
   capsule.friction = r.friction(c, path);
+  capsule.motion = optional_motion(r, c, path);
   return capsule;
 }
 
@@ -272,19 +327,23 @@ Capsule read_capsule(const Reader& r, const json& c, const std::string& path) {
 // file and line, after the scene file and JSON path.
 MeshCollider read_mesh(const Reader& r, const json& m, const std::string& path,
                        const std::filesystem::path& scene_dir) {
-  r.reject_unknown_keys(m, path, {"obj", "offset", "scale", "friction"});
+  r.reject_unknown_keys(m, path, {"obj", "offset", "scale", "friction", "motion"});
   const json& obj = r.required(m, path, "obj");
   if (!obj.is_string() || obj.get<std::string>().empty())
     r.fail(path + ".obj", "expected the path of an OBJ file, got " + describe(obj));
   const Vec3 offset = m.contains("offset") ? r.vec3(m["offset"], path + ".offset") : Vec3::Zero();
   const double scale = m.contains("scale") ? r.positive(m["scale"], path + ".scale") : 1.0;
   const double friction = r.friction(m, path);
+  const Motion motion = optional_motion(r, m, path);
   const std::filesystem::path file = scene_dir / obj.get<std::string>();
+  MeshCollider mesh;
   try {
-    return build_mesh_collider(load_obj(file), offset, scale, friction, file.string());
+    mesh = build_mesh_collider(load_obj(file), offset, scale, friction, file.string());
   } catch (const SceneError& e) {
     r.fail(path + ".obj", e.what());
   }
+  mesh.motion = motion;
+  return mesh;
 }
 
 // "wind": {"direction": [x, y, z], "speed": m/s, "turbulence": 0..1, ...};

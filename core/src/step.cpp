@@ -231,12 +231,18 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
   }
 }
 
-void collide_range(const ClothModel& model, const Colliders& colliders, ClothState& state, Range r) {
-  if (colliders.empty()) return;
-  for (int i = r.begin; i < r.end; ++i) {
-    if (model.pinned[i]) continue;
-    state.set(i, collide_all(colliders, state.get(i), state.get_last(i)));
-  }
+// Each collider sweeps the range in turn (masses are independent, so this is
+// collide_all per mass with the loops swapped): the shape's poses for the
+// step [t0, t1] are computed once per sweep, and a sweep is one shape's loop.
+void collide_range(const ClothModel& model, const Colliders& colliders, ClothState& state, double t0,
+                   double t1, Range r) {
+  for_each_collider(colliders, [&](const auto& shape) {
+    const StepPoses poses = step_poses(shape, t0, t1);
+    for (int i = r.begin; i < r.end; ++i) {
+      if (model.pinned[i]) continue;
+      state.set(i, collide_posed(shape, poses, state.get(i), state.get_last(i)));
+    }
+  });
 }
 
 }  // namespace
@@ -288,8 +294,8 @@ void self_collide(const ClothModel& model, const SimParams& params, ClothState& 
 }
 
 void collide_objects(const ClothModel& model, const Colliders& colliders, ClothState& state,
-                     const StepWorkspace&) {
-  collide_range(model, colliders, state, {0, model.particle_count});
+                     const StepWorkspace&, double dt) {
+  collide_range(model, colliders, state, state.time, state.time + dt, {0, model.particle_count});
 }
 
 Vec3 self_collision_push(const Vec3& pi, const Vec3& pj, double thickness) {
@@ -415,8 +421,8 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
         self_collide_buckets(model, params, state, ws, my_buckets);
         sync(prof.self_collision);
       }
-      // push masses out of spheres and back over planes
-      collide_range(model, colliders, state, mine);
+      // push masses out of the colliders, at their poses over this step (state.time is its start)
+      collide_range(model, colliders, state, state.time, state.time + params.dt(), mine);
       sync(prof.colliders);
       // no spring longer than 1.1 rest length (sequential, see enforce_provot)
 #pragma omp master

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "clothsim/collision_response.h"
+#include "clothsim/motion.h"
 
 namespace clothsim {
 
@@ -11,6 +12,7 @@ struct Box {
   Vec3 half_extents{0.5, 0.5, 0.5};   // m, along the box's own axes, each > 0
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // columns: the box axes in world space
   double friction = 0.0;              // 0 (none) .. 1 (sticks)
+  Motion motion;                      // about `center` (motion.h)
 };
 
 // Rotation from angles in degrees about x, then y, then z (world axes):

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "clothsim/collision_response.h"
+#include "clothsim/motion.h"
 
 namespace clothsim {
 
@@ -11,6 +12,7 @@ struct Capsule {
   Vec3 a{0, 0, 0}, b{1, 0, 0};  // m, the axis segment's ends
   double radius = 0.1;          // m, > 0
   double friction = 0.0;        // 0 (none) .. 1 (sticks)
+  Motion motion;                // about the axis midpoint (motion.h)
 };
 
 // The point of segment a-b closest to p: a + t (b - a), t = (p - a).(b - a) / |b - a|^2 clamped to [0, 1].

@@ -73,6 +73,9 @@ struct ClothModel {
   // Edge lengths of a self-collision box: w = 3 width / n, h = 3 height / m, t = max(w, h).
   Vec3 hash_box_size() const;
   ClothState initial_state() const;
+  // Pins or frees mass i between steps (the viewer's click): keeps pinned and
+  // free_weight in agreement. A pinned mass stays where the state has it.
+  void set_pinned(int i, bool pin);
 };
 
 // Builds the grid of Part 1. Throws ParamError on a spec that makes no grid.

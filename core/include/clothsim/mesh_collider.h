@@ -10,6 +10,7 @@
 
 #include "clothsim/bvh.h"
 #include "clothsim/collision_response.h"
+#include "clothsim/motion.h"
 #include "clothsim/obj_loader.h"
 
 namespace clothsim {
@@ -27,6 +28,7 @@ struct MeshCollider {
   std::vector<Vec3> vertex_normal;      // angle-weighted pseudonormals
   Bvh bvh;
   double friction = 0.0;                // 0 (none) .. 1 (sticks)
+  Motion motion;                        // about the bounding box centre (motion.h)
 };
 
 // Places the mesh (vertex * scale + offset), welds vertices at the same

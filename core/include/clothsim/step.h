@@ -67,8 +67,9 @@ void integrate_verlet(const ClothModel& model, const SimParams& params, ClothSta
                       StepWorkspace& ws);
 void self_collide(const ClothModel& model, const SimParams& params, ClothState& state,
                   StepWorkspace& ws);
+// dt: the step's length, for moving colliders (their poses at state.time and state.time + dt).
 void collide_objects(const ClothModel& model, const Colliders& colliders, ClothState& state,
-                     const StepWorkspace& ws);
+                     const StepWorkspace& ws, double dt = 0.0);
 void enforce_provot(const ClothModel& model, ClothState& state);
 
 // Provot 1995, section 5, for one spring: if |pb - pa| > 1.1 rest, moves the
