@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   std::optional<long> frames;
   std::optional<double> seconds;
   std::optional<std::uint64_t> seed;
-  std::string export_dir, summary_file, screenshot, keys, record_dir;
+  std::string export_dir, summary_file, screenshot, keys, mouse, record_dir;
 
   app.add_option("-f,--file", scene_file, "Scene JSON file to open (default: scene/pinned2.json)");
   app.add_flag("--headless", headless, "Simulate without a window and print a summary");
@@ -40,6 +40,11 @@ int main(int argc, char** argv) {
                  "(0-based), e.g. '5:P,6:N,9:R'. Keys: P pause, N one frame while paused, R restart,\n"
                  "S screenshot, 1/2/3 wireframe/normals/shaded, H hide panel, SPACE reset camera, ESC quit;\n"
                  "script only: STRUCTURAL SHEARING BENDING SELFCOLLISION toggle, STATE prints a state line");
+  app.add_option("--mouse", mouse,
+                 "Viewer: scripted mouse 'FRAME:ACTION:X:Y,...' at the start of displayed frame FRAME, after\n"
+                 "its --keys; X, Y window pixels. Actions: grab (shift + left press: the cloth vertex or\n"
+                 "collider under X, Y), move (the cursor to X, Y), release (FRAME:release), pin (shift +\n"
+                 "right click: pin or free the vertex under X, Y)");
   app.add_option("--record", record_dir, "Viewer: save every frame as PNG into this directory");
   try {
     app.parse(argc, argv);
@@ -68,6 +73,7 @@ int main(int argc, char** argv) {
     view.seed = seed;
     view.screenshot_path = screenshot;
     view.keys = keys;
+    view.mouse = mouse;
     view.record_dir = record_dir;
     view.threads = run.threads;
     return clothsim::run_viewer(view);

@@ -9,9 +9,12 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_library(clothsim_viewer_logic STATIC
   src/camera.cpp
+  src/picking.cpp
   src/key_script.cpp
+  src/mouse_script.cpp
   src/mesh_buffers.cpp
   src/sim_session.cpp
+  src/sim_session_input.cpp
 )
 target_include_directories(clothsim_viewer_logic PUBLIC include PRIVATE src)
 target_link_libraries(clothsim_viewer_logic PUBLIC clothsim_core PRIVATE clothsim_options)
@@ -47,6 +50,7 @@ set_source_files_properties(${IMGUI_BACKEND_SOURCES} PROPERTIES
 add_library(clothsim_viewer STATIC
   src/viewer.cpp
   src/app.cpp
+  src/app_mouse.cpp
   src/window.cpp
   src/renderer.cpp
   src/shader_program.cpp

@@ -1,6 +1,7 @@
 # Viewer tests. The unit tests need no window; the window tests run the real
 # binary under xvfb-run with Mesa's software OpenGL and check its screenshots.
-set(VIEWER_UNIT_TESTS camera_test key_script_test mesh_buffers_test sim_session_test)
+set(VIEWER_UNIT_TESTS camera_test key_script_test mesh_buffers_test sim_session_test picking_test
+  mouse_script_test sim_session_input_test)
 foreach(t ${VIEWER_UNIT_TESTS})
   add_executable(viewer_${t} ${t}.cpp)
   target_link_libraries(viewer_${t} PRIVATE clothsim_viewer_logic clothsim_options GTest::gtest_main)
@@ -10,7 +11,7 @@ endforeach()
 
 find_program(XVFB_RUN xvfb-run)
 add_executable(viewer_window_test window_test.cpp png_image.cpp)
-target_link_libraries(viewer_window_test PRIVATE clothsim_options GTest::gtest_main PkgConfig::STB)
+target_link_libraries(viewer_window_test PRIVATE clothsim_viewer_logic clothsim_options GTest::gtest_main PkgConfig::STB)
 add_dependencies(viewer_window_test clothsim)
 target_compile_definitions(viewer_window_test PRIVATE
   CLOTHSIM_BINARY="$<TARGET_FILE:clothsim>"

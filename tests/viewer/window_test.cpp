@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <regex>
@@ -11,6 +13,10 @@
 #include <string>
 #include <vector>
 
+#include "clothsim/cloth_metrics.h"
+#include "clothsim/scene.h"
+#include "clothsim_viewer/mesh_buffers.h"
+#include "clothsim_viewer/picking.h"
 #include "png_image.h"
 
 namespace fs = std::filesystem;
@@ -218,6 +224,121 @@ TEST(ViewerWindow, EscQuitsWithExitCode0) {
   EXPECT_EQ(r.rc, 0) << describe(r);
   ASSERT_EQ(r.states.size(), 1u) << "frames ran after ESC\n" << describe(r);
   EXPECT_NE(r.err.find("after the last frame"), std::string::npos) << describe(r);
+}
+
+// --- the mouse, driven by --mouse (docs/motion.md) ------------------------------------------
+
+using clothsim::Vec3;
+
+// The camera as the viewer frames a scene when it opens it, and the 1024 x 800 window.
+struct SceneView {
+  clothsim::Scene scene;
+  clothsim::ClothModel model;
+  clothsim::ClothState start;
+  clothsim::OrbitCamera camera;
+  explicit SceneView(const std::string& name)
+      : scene(clothsim::load_scene(::scene(name))),
+        model(clothsim::build_cloth_model(scene.cloth)),
+        start(model.initial_state()) {
+    camera.frame(clothsim::centroid(start), clothsim::cloth_size(model));
+  }
+  // The pixel where the camera draws p.
+  std::pair<int, int> pixel(const Vec3& p) const {
+    const Eigen::Vector4d clip = camera.projection_matrix(1024.0 / 800.0) * camera.view_matrix() * p.homogeneous();
+    return {int(std::lround((clip.x() / clip.w() + 1) / 2 * 1024)),
+            int(std::lround((1 - clip.y() / clip.w()) / 2 * 800))};
+  }
+  clothsim::Ray ray(double x, double y) const { return clothsim::camera_ray(camera, x, y, 1024, 800); }
+};
+
+// The numbers of the first "mouse: WHAT ..." line: its integer field and its vectors, in order.
+struct MouseLine {
+  long index = -1;
+  std::vector<Vec3> vectors;
+};
+std::vector<MouseLine> mouse_lines(const ViewerRun& r, const std::string& what) {
+  std::vector<MouseLine> out;
+  const std::regex line("mouse: " + what + " \\w+=(\\S+)(.*)");
+  const std::regex vec("=(-?[0-9.]+),(-?[0-9.]+),(-?[0-9.]+)");
+  std::istringstream lines(r.out);
+  for (std::string l; std::getline(lines, l);) {
+    std::smatch m;
+    if (!std::regex_match(l, m, line)) continue;
+    MouseLine ml;
+    if (std::isdigit(static_cast<unsigned char>(m[1].str()[0]))) ml.index = std::stol(m[1]);
+    const std::string rest = m[2];
+    for (auto it = std::sregex_iterator(rest.begin(), rest.end(), vec); it != std::sregex_iterator(); ++it)
+      ml.vectors.emplace_back(std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3]));
+    out.push_back(ml);
+  }
+  return out;
+}
+
+std::string at(const std::pair<int, int>& px) { return std::to_string(px.first) + ":" + std::to_string(px.second); }
+
+TEST(ViewerMouse, ShiftDragGrabsTheVertexUnderTheCursorAndPullsItToTheCursor) {
+  REQUIRE_XVFB();
+  const SceneView view("pinned2");
+  const int vertex = view.model.index(25, 30);
+  const auto px = view.pixel(view.start.get(vertex));
+  const std::pair<int, int> to{px.first + 60, px.second - 80};
+  // frame 1: the camera has framed the scene
+  const ViewerRun r = run_clothsim("-f '" + scene("pinned2") + "' --frames 8 --keys '0:H' --mouse '1:grab:" + at(px) +
+                                   ",2:move:" + at(to) + ",7:release'");
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  const auto grabs = mouse_lines(r, "grab"), releases = mouse_lines(r, "release");
+  ASSERT_EQ(grabs.size(), 1u) << describe(r);
+  ASSERT_EQ(releases.size(), 1u) << describe(r);
+  EXPECT_EQ(grabs[0].index, vertex) << describe(r);
+  // the target: the cursor's ray on the plane through the grabbed point facing the camera
+  const Vec3 grabbed = grabs[0].vectors.at(0);
+  const auto want = clothsim::ray_plane_point(view.ray(to.first, to.second), grabbed, view.camera.forward());
+  ASSERT_TRUE(want);
+  const Vec3 position = releases[0].vectors.at(0), target = releases[0].vectors.at(1);
+  EXPECT_NEAR((target - *want).norm(), 0, 1e-6) << describe(r);
+  EXPECT_NEAR((position - target).norm(), 0, 1e-8) << "the held vertex is not at the cursor\n" << describe(r);
+  EXPECT_GT((position - grabbed).norm(), 0.1);
+}
+
+TEST(ViewerMouse, ShiftRightClickPinsAVertexWhichThenStaysPut) {
+  REQUIRE_XVFB();
+  const SceneView view("pinned2");
+  const int vertex = view.model.index(40, 20);
+  const auto px = view.pixel(view.start.get(vertex));
+  const ViewerRun r = run_clothsim("-f '" + scene("pinned2") + "' --frames 30 --keys '0:H,29:S' --mouse '1:pin:" +
+                                   at(px) + ",28:pin:" + at(px) + "'");
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  const auto pins = mouse_lines(r, "pin");
+  ASSERT_EQ(pins.size(), 2u) << describe(r);
+  EXPECT_EQ(pins[0].index, vertex);
+  EXPECT_EQ(pins[1].index, vertex) << "the second click should find the pinned vertex where it was";
+  EXPECT_NE(r.out.find("pinned=1"), std::string::npos);
+  EXPECT_NE(r.out.find("pinned=0"), std::string::npos);
+  EXPECT_EQ(pins[0].vectors.at(0), pins[1].vectors.at(0)) << "the pinned vertex moved\n" << describe(r);
+}
+
+TEST(ViewerMouse, ShiftDragMovesTheColliderUnderTheCursor) {
+  REQUIRE_XVFB();
+  const SceneView view("sphere");
+  const clothsim::Sphere& sphere = view.scene.colliders.spheres.at(0);
+  const auto px = view.pixel(sphere.origin);
+  // ten frames of 10 pixels to the right, then let go
+  std::string mouse = "1:grab:" + at(px);
+  for (int k = 1; k <= 10; ++k) mouse += "," + std::to_string(1 + k) + ":move:" + at({px.first + 10 * k, px.second});
+  mouse += ",12:release";
+  const ViewerRun r = run_clothsim("-f '" + scene("sphere") + "' --frames 14 --keys '0:H,13:S' --mouse '" + mouse + "'");
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  const auto grabs = mouse_lines(r, "grab"), releases = mouse_lines(r, "release");
+  ASSERT_EQ(grabs.size(), 1u) << describe(r);
+  ASSERT_EQ(releases.size(), 1u) << describe(r);
+  EXPECT_NE(r.out.find("grab collider=sphere[0]"), std::string::npos) << describe(r);
+  // the grabbed surface point follows the cursor on the plane facing the camera
+  const clothsim::Ray first = view.ray(px.first, px.second);
+  const Vec3 hit = first.at(*clothsim::ray_hit(first, sphere));
+  const Vec3 end = *clothsim::ray_plane_point(view.ray(px.first + 100, px.second), hit, view.camera.forward());
+  const Vec3 q0 = *clothsim::ray_plane_point(first, hit, view.camera.forward());
+  EXPECT_NEAR((releases[0].vectors.at(0) - (sphere.origin + end - q0)).norm(), 0, 1e-6) << describe(r);
+  EXPECT_GT((end - q0).norm(), 0.05);
 }
 
 // --- errors that need no display ---------------------------------------------------------

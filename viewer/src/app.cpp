@@ -31,9 +31,10 @@ void drop_callback(GLFWwindow* w, int count, const char** paths) {
 
 }  // namespace
 
-App::App(const ViewerOptions& options, std::vector<ScriptedKey> script, SimSession& session, Window& window)
+App::App(const ViewerOptions& options, std::vector<ScriptedKey> script, std::vector<ScriptedMouse> mouse,
+         SimSession& session, Window& window)
     : options_(options), script_(std::move(script)), session_(session), window_(window),
-      panel_(options.data_dir / "scene") {
+      panel_(options.data_dir / "scene"), mouse_script_(std::move(mouse)) {
   renderer_.emplace(options.data_dir / "shaders");
   GLFWwindow* w = window_.handle();
   glfwSetWindowUserPointer(w, this);
@@ -78,16 +79,46 @@ void App::on_key(int key, int action, int) {
 
 void App::on_mouse_button(int button, int action, int mods) {
   if (action == GLFW_RELEASE) {
-    drag_ = Drag::none;
+    release_button();
     return;
   }
   // the panel keeps the mouse while it is over it
   if (ImGui::GetIO().WantCaptureMouse) return;
-  glfwGetCursorPos(window_.handle(), &cursor_x_, &cursor_y_);
-  if (button == GLFW_MOUSE_BUTTON_LEFT)
+  double x = 0, y = 0;
+  glfwGetCursorPos(window_.handle(), &x, &y);
+  press(button, mods, x, y);
+}
+
+void App::press(int button, int mods, double x, double y) {
+  cursor_x_ = x;
+  cursor_y_ = y;
+  const bool shift = mods & GLFW_MOD_SHIFT;
+  if (button == GLFW_MOUSE_BUTTON_LEFT && shift) {
+    if (!start_grab(x, y)) drag_ = Drag::none;
+  } else if (button == GLFW_MOUSE_BUTTON_RIGHT && shift) {
+    toggle_pin(x, y);
+    drag_ = Drag::none;
+  } else if (button == GLFW_MOUSE_BUTTON_LEFT) {
     drag_ = (mods & GLFW_MOD_CONTROL) ? Drag::pan : Drag::rotate;
-  else if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE)
+  } else if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE) {
     drag_ = Drag::pan;
+  }
+}
+
+void App::release_button() {
+  if (drag_ == Drag::vertex && session_.grabbed()) {
+    const int i = *session_.grabbed();
+    const Vec3 p = session_.state().get(i), t = session_.grab_target();
+    std::printf("mouse: release vertex=%d position=%.9f,%.9f,%.9f target=%.9f,%.9f,%.9f\n", i, p.x(), p.y(), p.z(),
+                t.x(), t.y(), t.z());
+    session_.release();
+  } else if (drag_ == Drag::collider) {
+    const Vec3 c = session_.collider_centre(dragged_);
+    std::printf("mouse: release collider=%s centre=%.9f,%.9f,%.9f\n", collider_name(dragged_).c_str(), c.x(),
+                c.y(), c.z());
+  }
+  std::fflush(stdout);
+  drag_ = Drag::none;
 }
 
 void App::on_cursor(double x, double y) {
@@ -97,10 +128,18 @@ void App::on_cursor(double x, double y) {
   if (drag_ == Drag::none) return;
   int width = 0, height = 0;
   glfwGetWindowSize(window_.handle(), &width, &height);
-  if (drag_ == Drag::rotate)
+  if (drag_ == Drag::rotate) {
     camera_.rotate_by_pixels(dx, dy, width, height);
-  else
+  } else if (drag_ == Drag::pan) {
     camera_.pan_by_pixels(dx, dy, height);
+  } else if (drag_ == Drag::vertex) {
+    session_.set_grab_target(drag_plane_point(x, y));
+  } else if (drag_ == Drag::collider) {
+    // the point grabbed on the collider stays under the cursor; paused, it moves at once
+    const Vec3 q = drag_plane_point(x, y);
+    session_.move_collider(dragged_, q - drag_point_, paused_);
+    drag_point_ = q;
+  }
 }
 
 void App::on_scroll(double dy) {
@@ -109,12 +148,22 @@ void App::on_scroll(double dy) {
 
 void App::on_drop(const std::filesystem::path& path) { pending_load_ = path; }
 
+void App::handle(const ScriptedMouse& event) {
+  switch (event.action) {
+    case MouseAction::grab: press(GLFW_MOUSE_BUTTON_LEFT, GLFW_MOD_SHIFT, event.x, event.y); break;
+    case MouseAction::move: on_cursor(event.x, event.y); break;
+    case MouseAction::release: release_button(); break;
+    case MouseAction::pin: press(GLFW_MOUSE_BUTTON_RIGHT, GLFW_MOD_SHIFT, event.x, event.y); break;
+  }
+}
+
 void App::handle(ViewerAction action) {
   SimParams& params = session_.params();
   switch (action) {
     case ViewerAction::toggle_pause: paused_ = !paused_; break;
     case ViewerAction::step_one_frame: if (paused_) step_requested_ = true; break;
     case ViewerAction::restart:
+      drag_ = Drag::none;  // restart lets go of what the mouse held
       session_.restart();
       reported_instability_ = false;
       break;
@@ -149,6 +198,7 @@ void App::load(const std::filesystem::path& path) {
   // a scene that fails keeps the current one; the panel shows why
   const std::string error = session_.try_load(path);
   if (error.empty()) {
+    drag_ = Drag::none;
     panel_.set_error("");
     reported_instability_ = false;
     std::printf("clothsim: opened %s\n", path.string().c_str());
@@ -179,6 +229,7 @@ void App::draw_frame() {
   int width = 0, height = 0;
   window_.framebuffer_size(width, height);
   renderer_->update_cloth(session_.model(), session_.state());
+  renderer_->update_colliders(session_.colliders(), session_.state().time);
   renderer_->draw(camera_, session_.params(), appearance_, width, height);
 
   ImGui_ImplOpenGL3_NewFrame();
@@ -213,6 +264,8 @@ int App::run() {
       pending_.pop_front();
       handle(a);
     }
+    for (; mouse_next_ < mouse_script_.size() && mouse_script_[mouse_next_].frame <= frame_; ++mouse_next_)
+      handle(mouse_script_[mouse_next_]);
     if (window_.should_close()) break;
     if (pending_load_) {
       load(*pending_load_);
@@ -250,6 +303,9 @@ int App::run() {
     session_.count_displayed_frame(std::chrono::duration<double>(now - last).count());
     last = now;
   }
+  if (mouse_next_ < mouse_script_.size())
+    std::fprintf(stderr, "clothsim: %zu --mouse events were after the last frame and not used\n",
+                 mouse_script_.size() - mouse_next_);
   if (script_.remaining() > 0)
     std::fprintf(stderr, "clothsim: %zu --keys presses were after the last frame and not used\n",
                  script_.remaining());

@@ -10,6 +10,8 @@
 #include "clothsim_viewer/appearance.h"
 #include "clothsim_viewer/camera.h"
 #include "clothsim_viewer/key_script.h"
+#include "clothsim_viewer/mouse_script.h"
+#include "clothsim_viewer/picking.h"
 #include "clothsim_viewer/sim_session.h"
 #include "clothsim_viewer/viewer.h"
 #include "panel.h"
@@ -20,7 +22,8 @@ namespace clothsim {
 
 class App {
  public:
-  App(const ViewerOptions& options, std::vector<ScriptedKey> script, SimSession& session, Window& window);
+  App(const ViewerOptions& options, std::vector<ScriptedKey> script, std::vector<ScriptedMouse> mouse,
+      SimSession& session, Window& window);
   ~App();
   App(const App&) = delete;
   App& operator=(const App&) = delete;
@@ -35,9 +38,19 @@ class App {
   void on_cursor(double x, double y);
   void on_scroll(double dy);
   void on_drop(const std::filesystem::path& path);
+  // a button press at window pixel (x, y), typed or scripted
+  void press(int button, int mods, double x, double y);
+  void release_button();
 
  private:
   void handle(ViewerAction action);
+  void handle(const ScriptedMouse& event);
+  // shift + left: grab the cloth vertex or the collider under the cursor; shift + right: pin / free a vertex
+  bool start_grab(double x, double y);
+  void toggle_pin(double x, double y);
+  Ray ray_at(double x, double y) const;
+  std::optional<int> vertex_at(const Ray& ray) const;
+  Vec3 drag_plane_point(double x, double y) const;
   void load(const std::filesystem::path& path);
   void print_state() const;
   void draw_frame();
@@ -61,8 +74,14 @@ class App {
   bool reported_instability_ = false;
   long frame_ = 0;  // displayed frames so far
 
-  enum class Drag { none, rotate, pan };
+  enum class Drag { none, rotate, pan, vertex, collider };
   Drag drag_ = Drag::none;
+  std::vector<ScriptedMouse> mouse_script_;
+  std::size_t mouse_next_ = 0;
+  // a vertex or collider drag follows the cursor on the plane through
+  // drag_point_ facing the camera (its normal fixed at the press)
+  Vec3 drag_point_{0, 0, 0}, drag_normal_{0, 0, 1};
+  ColliderRef dragged_;
   double cursor_x_ = 0, cursor_y_ = 0;
 };
 

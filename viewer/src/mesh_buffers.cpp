@@ -187,12 +187,22 @@ MeshData make_collider_mesh(const MeshCollider& mesh, double inset) {
   return m;
 }
 
-std::array<float, 16> sphere_model_matrix(const Sphere& sphere) {
+std::array<float, 16> sphere_model_matrix(const Sphere& sphere, const RigidPose& pose) {
   // the original draws the sphere slightly smaller (0.92 r) so the cloth resting on it is
-  // not hidden inside it; column-major scale then translate
-  const float r = static_cast<float>(sphere.radius * 0.92);
-  return {r, 0, 0, 0, 0, r, 0, 0, 0, 0, r, 0,
-          float(sphere.origin.x()), float(sphere.origin.y()), float(sphere.origin.z()), 1};
+  // not hidden inside it; scale, then the pose's turn, then to the posed origin
+  RigidPose placed;
+  placed.rotation = pose.rotation * (sphere.radius * 0.92);
+  placed.translation = pose.apply(sphere.origin);
+  return pose_model_matrix(placed);
+}
+
+std::array<float, 16> pose_model_matrix(const RigidPose& pose) {
+  std::array<float, 16> m{};
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) m[c * 4 + r] = static_cast<float>(pose.rotation(r, c));  // column-major
+  for (int r = 0; r < 3; ++r) m[12 + r] = static_cast<float>(pose.translation[r]);
+  m[15] = 1;
+  return m;
 }
 
 double cloth_size(const ClothModel& model) {

@@ -117,7 +117,6 @@ void Renderer::set_scene(const ClothModel& model, const Colliders& colliders, co
   cloth_.set(cloth);
 
   // colliders: one unit sphere mesh placed per sphere, a square per plane around the cloth
-  spheres_ = colliders.spheres;
   const Vec3 centre = centroid(state);
   const double size = cloth_size(model);
   planes_.clear();
@@ -136,8 +135,21 @@ void Renderer::set_scene(const ClothModel& model, const Colliders& colliders, co
   for (const Box& box : colliders.boxes) add_shape(make_box_mesh(box, inset));
   for (const Capsule& capsule : colliders.capsules) add_shape(make_capsule_mesh(capsule, 40, 12, inset));
   for (const MeshCollider& mesh : colliders.meshes) add_shape(make_collider_mesh(mesh, inset));
+  update_colliders(colliders, state.time);
   // a light above, in front of and to the right of the cloth
   light_position_ = centre + size * Vec3(1.0, 2.5, 2.0);
+}
+
+void Renderer::update_colliders(const Colliders& colliders, double time) {
+  auto pose = [time](const auto& shape) { return shape.motion.pose(motion_centre(shape), time); };
+  sphere_models_.clear();
+  for (const Sphere& s : colliders.spheres) sphere_models_.push_back(sphere_model_matrix(s, pose(s)));
+  plane_models_.clear();
+  for (const Plane& p : colliders.planes) plane_models_.push_back(pose_model_matrix(pose(p)));
+  shape_models_.clear();  // boxes, capsules, meshes: the order of shapes_
+  for (const Box& b : colliders.boxes) shape_models_.push_back(pose_model_matrix(pose(b)));
+  for (const Capsule& c : colliders.capsules) shape_models_.push_back(pose_model_matrix(pose(c)));
+  for (const MeshCollider& m : colliders.meshes) shape_models_.push_back(pose_model_matrix(pose(m)));
 }
 
 void Renderer::update_cloth(const ClothModel& model, const ClothState& state) {
@@ -173,10 +185,16 @@ void Renderer::draw(const OrbitCamera& camera, const SimParams& params, const Ap
       cloth_.draw_lines(wireframe_indices_.by_type[type]);
     }
     p.set_vec3("u_color", collider_line_color[0], collider_line_color[1], collider_line_color[2]);
-    for (const auto& plane : planes_) plane->draw_lines();
-    for (const auto& shape : shapes_) shape->draw_lines();
-    for (const Sphere& s : spheres_) {
-      p.set("u_model", sphere_model_matrix(s).data());
+    for (std::size_t k = 0; k < planes_.size(); ++k) {
+      p.set("u_model", plane_models_[k].data());
+      planes_[k]->draw_lines();
+    }
+    for (std::size_t k = 0; k < shapes_.size(); ++k) {
+      p.set("u_model", shape_models_[k].data());
+      shapes_[k]->draw_lines();
+    }
+    for (const auto& model : sphere_models_) {
+      p.set("u_model", model.data());
       sphere_.draw_lines();
     }
     return;
@@ -195,16 +213,21 @@ void Renderer::draw(const OrbitCamera& camera, const SimParams& params, const Ap
 
   p.set_vec3("u_color", collider_color[0], collider_color[1], collider_color[2]);
   p.set_float("u_shininess", 64.0f);
-  for (const Sphere& s : spheres_) {
-    p.set("u_model", sphere_model_matrix(s).data());
+  for (const auto& model : sphere_models_) {
+    p.set("u_model", model.data());
     sphere_.draw_triangles();
   }
-  p.set("u_model", identity.data());
   // planes and shapes pushed back in depth: the cloth rests only 0.1 mm above them
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1.0f, 1.0f);
-  for (const auto& plane : planes_) plane->draw_triangles();
-  for (const auto& shape : shapes_) shape->draw_triangles();
+  for (std::size_t k = 0; k < planes_.size(); ++k) {
+    p.set("u_model", plane_models_[k].data());
+    planes_[k]->draw_triangles();
+  }
+  for (std::size_t k = 0; k < shapes_.size(); ++k) {
+    p.set("u_model", shape_models_[k].data());
+    shapes_[k]->draw_triangles();
+  }
   glDisable(GL_POLYGON_OFFSET_FILL);
 }
 

@@ -47,6 +47,8 @@ class Renderer {
 
   void set_scene(const ClothModel& model, const Colliders& colliders, const ClothState& state);
   void update_cloth(const ClothModel& model, const ClothState& state);
+  // Where each collider is drawn: its pose at `time` (same counts as set_scene's).
+  void update_colliders(const Colliders& colliders, double time);
   void draw(const OrbitCamera& camera, const SimParams& params, const Appearance& appearance,
             int framebuffer_width, int framebuffer_height);
 
@@ -57,7 +59,8 @@ class Renderer {
   GpuMesh cloth_, sphere_;
   std::vector<std::unique_ptr<GpuMesh>> planes_;
   std::vector<std::unique_ptr<GpuMesh>> shapes_;  // boxes, capsules, meshes, in world space
-  std::vector<Sphere> spheres_;
+  // model matrices, in set_scene's order: the poses of the last update_colliders
+  std::vector<std::array<float, 16>> sphere_models_, plane_models_, shape_models_;
   WireframeIndices wireframe_indices_;
   std::vector<Vec3> normals_scratch_;
   std::vector<float> vertex_scratch_;

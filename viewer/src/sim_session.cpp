@@ -24,6 +24,7 @@ void SimSession::build(Scene scene, const std::filesystem::path& path) {
   workspace->threads = threads_;
   // nothing above threw: commit
   scene_ = std::move(scene);
+  loaded_colliders_ = scene_.colliders;
   model_ = std::move(model);
   workspace_ = std::move(workspace);
   path_ = path;
@@ -45,6 +46,11 @@ std::string SimSession::try_load(const std::filesystem::path& path) {
 }
 
 void SimSession::restart() {
+  // the scene's pins and collider placement, and nothing held
+  grabbed_.reset();
+  for (int i = 0; i < model_.particle_count; ++i) model_.set_pinned(i, false);
+  for (const auto& [x, y] : scene_.cloth.pinned) model_.set_pinned(model_.index(x, y), true);
+  scene_.colliders = loaded_colliders_;
   state_ = model_.initial_state();
   simulated_frames_ = 0;
   instability_ = Instability{};
@@ -54,8 +60,12 @@ void SimSession::restart() {
 bool SimSession::advance_frame() {
   if (instability_.unstable) return false;
   const auto start = std::chrono::steady_clock::now();
-  for (int s = 0; s < scene_.params.simulation_steps; ++s)
+  const int steps = scene_.params.simulation_steps;
+  if (grabbed_) grab_from_ = state_.get(*grabbed_);
+  for (int s = 0; s < steps; ++s) {
+    if (grabbed_) hold_grabbed(s, steps);
     step(model_, scene_.colliders, scene_.params, state_, *workspace_);
+  }
   window_step_wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   window_sim_time_ += scene_.params.simulation_steps * scene_.params.dt();
   ++window_sim_frames_;

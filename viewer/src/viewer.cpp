@@ -6,6 +6,7 @@
 #include "app.h"
 #include "clothsim/errors.h"
 #include "clothsim_viewer/key_script.h"
+#include "clothsim_viewer/mouse_script.h"
 #include "clothsim_viewer/sim_session.h"
 #include "window.h"
 
@@ -16,6 +17,7 @@ int run_viewer(const ViewerOptions& options) {
   if (!options.screenshot_path.empty() && !options.frames)
     throw Error("--screenshot needs --frames N (the frame after which it is saved); press S in the window instead");
   std::vector<ScriptedKey> script = parse_key_script(options.keys);
+  std::vector<ScriptedMouse> mouse = parse_mouse_script(options.mouse);
 
   // the scene first: its errors do not need a display
   SimSession session(options.scene_path, options.seed, options.threads);
@@ -27,7 +29,7 @@ int run_viewer(const ViewerOptions& options) {
     std::fprintf(stderr, "clothsim: %s; use --headless to simulate without a window\n", error.c_str());
     return 2;
   }
-  App app(options, std::move(script), session, *window);
+  App app(options, std::move(script), std::move(mouse), session, *window);
   return app.run();
 }
 

@@ -67,8 +67,12 @@ MeshData make_capsule_mesh(const Capsule& capsule, int slices, int stacks, doubl
 // triangle, its face normal), each triangle's edges as lines.
 MeshData make_collider_mesh(const MeshCollider& mesh, double inset = 0.0);
 
-// Model matrix (column-major 4x4 floats) placing the unit sphere mesh on `sphere`.
-std::array<float, 16> sphere_model_matrix(const Sphere& sphere);
+// Model matrix (column-major 4x4 floats) placing the unit sphere mesh on `sphere`,
+// moved by `pose` (its motion's pose now; identity for a static sphere).
+std::array<float, 16> sphere_model_matrix(const Sphere& sphere, const RigidPose& pose = {});
+// The model matrix of a rigid pose (column-major 4x4 floats): where a moving
+// collider's world-space mesh, made at its base pose, is drawn now.
+std::array<float, 16> pose_model_matrix(const RigidPose& pose);
 
 // The cloth's extent for camera framing: max(width, height) (m), or 1 when that is not positive.
 double cloth_size(const ClothModel& model);

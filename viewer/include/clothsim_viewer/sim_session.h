@@ -11,6 +11,7 @@
 #include "clothsim/cloth_state.h"
 #include "clothsim/scene.h"
 #include "clothsim/step.h"
+#include "clothsim_viewer/picking.h"
 
 namespace clothsim {
 
@@ -49,12 +50,31 @@ class SimSession {
   const std::filesystem::path& scene_path() const { return path_; }
   long simulated_frames() const { return simulated_frames_; }
   const Instability& instability() const { return instability_; }
+  // --- the mouse, between frames (sim_session_input.cpp, docs/motion.md) ---
+  // Pins or frees mass i; restart() and a new scene bring back the scene's pins.
+  void set_pinned(int i, bool pin);
+  // Holds mass i: pinned while held, and over each frame's steps moved in a
+  // straight line from where it is to the target. release() lets it go (back
+  // to its own pin state).
+  void grab(int i, const Vec3& target);
+  void set_grab_target(const Vec3& target);
+  void release();
+  std::optional<int> grabbed() const { return grabbed_; }
+  const Vec3& grab_target() const { return grab_target_; }
+  // Moves a collider by `delta`: over the next frame, so friction feels the
+  // drag's velocity, or at once (`at_once`, e.g. while paused).
+  void move_collider(const ColliderRef& ref, const Vec3& delta, bool at_once);
+  // Where the collider's centre is now (its motion applied).
+  Vec3 collider_centre(const ColliderRef& ref) const;
+
   // Set when a new scene was loaded (the renderer rebuilds its buffers and the
   // camera reframes); cleared by the caller.
   bool scene_changed = true;
 
  private:
   void build(Scene scene, const std::filesystem::path& path);
+  void hold_grabbed(int step, int steps);  // places the grabbed mass for step `step` of a frame
+  Motion& motion_of(const ColliderRef& ref);
 
   std::optional<std::uint64_t> seed_;
   int threads_ = 0;
@@ -65,6 +85,10 @@ class SimSession {
   std::unique_ptr<StepWorkspace> workspace_;
   long simulated_frames_ = 0;
   Instability instability_;
+  Colliders loaded_colliders_;  // as the scene placed them: restart() undoes the drags
+  std::optional<int> grabbed_;
+  bool grabbed_was_pinned_ = false;
+  Vec3 grab_target_{0, 0, 0}, grab_from_{0, 0, 0};
 
   // the stats window being accumulated
   double window_wall_ = 0, window_step_wall_ = 0, window_sim_time_ = 0;

@@ -15,6 +15,7 @@ struct ViewerOptions {
   std::optional<std::uint64_t> seed; // overrides the scene's seed
   std::string screenshot_path;       // PNG saved after the last frame (needs frames)
   std::string keys;                  // scripted key presses "FRAME:KEY,..." (key_script.h)
+  std::string mouse;                 // scripted mouse "FRAME:ACTION:X:Y,..." (mouse_script.h)
   std::string record_dir;            // every frame saved as PNG into this directory
   int threads = 0;                   // stepper threads; 0 = all cores
 };
