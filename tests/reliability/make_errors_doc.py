@@ -80,6 +80,12 @@ SCENE_CASES = [
      scene('"box": {"center": [0, 0, 0], "half_extents": [0.2, 0, 0.2]}')),
     ("Capsule radius not positive", "capsule.json", scene('"capsule": {"a": [0, 0, 0], "b": [1, 0, 0], "radius": 0}')),
     ("Mesh OBJ file missing", "mesh_missing.json", scene('"mesh": {"obj": "no_such.obj"}')),
+    ("Motion period not positive", "motion_period.json",
+     scene('"sphere": {"origin": [0, 0, 0], "radius": 1, '
+           '"motion": {"oscillation": {"amplitude": [0, 0.1, 0], "period": 0}}}')),
+    ("Spin axis zero", "spin_axis.json",
+     scene('"box": {"center": [0, 0, 0], "half_extents": [1, 1, 1], '
+           '"motion": {"spin": {"axis": [0, 0, 0], "degrees_per_second": 45}}}')),
     ("Deeply nested value", "deep.json", '{"cloth": ' + "[" * 200000 + "]" * 200000 + "}"),
     ("Grid too large for memory", "grid_too_large.json",
      '{"cloth": {"width": 1, "height": 1, "num_width_points": 100000, "num_height_points": 100000}}'),
