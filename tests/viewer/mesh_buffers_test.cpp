@@ -144,6 +144,32 @@ TEST(MeshBuffers, SphereMatrixPlacesTheUnitSphere) {
   EXPECT_EQ(m[5], m[10]);
 }
 
+// The column-major matrix applied to p, in floats.
+Vec3 transform_point(const std::array<float, 16>& m, const Vec3& p) {
+  Vec3 out;
+  for (int r = 0; r < 3; ++r) out[r] = m[r] * p.x() + m[4 + r] * p.y() + m[8 + r] * p.z() + m[12 + r];
+  return out;
+}
+
+TEST(MeshBuffers, PoseMatricesPlaceMovingCollidersWhereTheirPoseIs) {
+  Motion motion;
+  motion.velocity = {0.2, 0, 0};
+  motion.spin_axis = {0, 0, 1};
+  motion.spin_rate = 1.0;
+  const RigidPose pose = motion.pose({0.5, 0.2, 0.5}, 0.7);
+  for (const Vec3& p : {Vec3(0, 0, 0), Vec3(0.3, -0.2, 1.5)})
+    EXPECT_NEAR((transform_point(pose_model_matrix(pose), p) - pose.apply(p)).norm(), 0, 1e-6);
+  // the sphere's unit mesh: a point on it lands on the posed sphere, 0.92 r from the posed origin
+  Sphere s;
+  s.origin = {0.5, 0.2, 0.5};
+  s.radius = 0.2;
+  const auto m = sphere_model_matrix(s, pose);
+  const Vec3 centre = pose.apply(s.origin);
+  EXPECT_NEAR((transform_point(m, Vec3::Zero()) - centre).norm(), 0, 1e-6);
+  EXPECT_NEAR((transform_point(m, Vec3(0, 1, 0)) - centre).norm(), 0.92 * 0.2, 1e-6);
+  EXPECT_NEAR((transform_point(m, Vec3(1, 0, 0)) - (centre + 0.92 * 0.2 * pose.rotation.col(0))).norm(), 0, 1e-6);
+}
+
 TEST(MeshBuffers, ClothSizeIsTheLargerSide) {
   EXPECT_DOUBLE_EQ(cloth_size(small_cloth()), 2.0);
 }
