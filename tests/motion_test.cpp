@@ -12,6 +12,7 @@
 #include "clothsim/cloth_metrics.h"
 #include "clothsim/colliders.h"
 #include "clothsim/errors.h"
+#include "clothsim/obj_loader.h"
 #include "clothsim/scene.h"
 #include "clothsim/step.h"
 #include "test_support.h"
@@ -95,7 +96,7 @@ TEST(MovingResponse, StaticShapesGiveExactlyTheStaticResponse) {
   Sphere s;
   s.friction = 0.3;
   const Vec3 pos(0.1, 0.7, 0.2), last(0.1, 1.1, 0.25);
-  EXPECT_EQ(collide_posed(s, step_poses(s, 3.0, 3.1), pos, last), collide_sphere(s, pos, last));
+  EXPECT_EQ(ShapeInStep(s, 3.0, 3.1).collide(pos, last), collide_sphere(s, pos, last));
   Colliders c;
   c.spheres.push_back(s);
   EXPECT_EQ(collide_all(c, pos, last, 3.0, 3.1), collide_sphere(s, pos, last));
@@ -109,7 +110,7 @@ TEST(MovingResponse, StickyMovingSphereCarriesTheLastPosition) {
   const Vec3 last(0, 1.0, 0);        // on top of it at t0 (origin (1, 0, 0))
   const Vec3 last_world = last + Vec3(1, 0, 0), pos = Vec3(1.0, 0.99, 0);
   // friction 1: the mass stays at its last position carried by the sphere
-  expect_near(collide_posed(s, step_poses(s, t0, t1), pos, last_world), last_world + Vec3(0.02, 0, 0));
+  expect_near(ShapeInStep(s, t0, t1).collide(pos, last_world), last_world + Vec3(0.02, 0, 0));
 }
 
 TEST(MovingResponse, FrictionlessMovingSphereGoesToItsSurfaceAtTheEndPose) {
@@ -117,7 +118,7 @@ TEST(MovingResponse, FrictionlessMovingSphereGoesToItsSurfaceAtTheEndPose) {
   s.motion.velocity = {0, 1, 0};
   const Vec3 pos(0.0, 1.05, 0.0), last(0.0, 1.06, 0.0);  // inside once the sphere rose 0.1 m
   // at t1 = 0.1 the origin is (0, 0.1, 0): the tangent point is (0, 1.1, 0)
-  expect_near(collide_posed(s, step_poses(s, 0.0, 0.1), pos, last), {0, 1.1, 0}, 1e-15);
+  expect_near(ShapeInStep(s, 0.0, 0.1).collide(pos, last), {0, 1.1, 0}, 1e-15);
 }
 
 TEST(MovingResponse, StickySpinningBoxCarriesTheMassRoundItsCentre) {
@@ -129,7 +130,7 @@ TEST(MovingResponse, StickySpinningBoxCarriesTheMassRoundItsCentre) {
   const double dt = 0.01;
   const Vec3 last(0.5, 0.5 + surface_offset, 0), pos(0.5, 0.49, 0);  // pushed into the top face
   const Vec3 carried = Eigen::AngleAxisd(dt, Vec3::UnitY()) * last;
-  expect_near(collide_posed(b, step_poses(b, 0.0, dt), pos, last), carried);
+  expect_near(ShapeInStep(b, 0.0, dt).collide(pos, last), carried);
 }
 
 TEST(MovingResponse, UntouchedMassesKeepTheirExactPosition) {
@@ -140,14 +141,43 @@ TEST(MovingResponse, UntouchedMassesKeepTheirExactPosition) {
   c.motion.spin_rate = 0.3;
   c.motion.velocity = {0.1, 0.2, 0.3};
   const Vec3 pos(0.123456789, 0.8, 0.3), last(0.1, 0.9, 0.3);
-  EXPECT_EQ(collide_posed(c, step_poses(c, 1.0, 1.001), pos, last), pos);
+  EXPECT_EQ(ShapeInStep(c, 1.0, 1.001).collide(pos, last), pos);
 }
 
 TEST(MovingResponse, MovingPlaneBringsACrossedMassBackAtItsEndPose) {
   Plane p;
   p.motion.velocity = {0, 1, 0};  // rises 0.01 m over the step
   const Vec3 last(0.2, 0.005, 0), pos(0.2, 0.008, 0);  // above it at t0, below it at t1
-  expect_near(collide_posed(p, step_poses(p, 0.0, 0.01), pos, last), {0.2, 0.01 + surface_offset, 0}, 1e-15);
+  expect_near(ShapeInStep(p, 0.0, 0.01).collide(pos, last), {0.2, 0.01 + surface_offset, 0}, 1e-15);
+}
+
+TEST(MovingResponse, MovingMeshMatchesTheSameMovingBox) {
+  // a unit cube as a mesh and as a box, both moving and spinning about their
+  // common centre (0.5, 0.5, 0.5): the mesh's base-frame path and the box's
+  // posed-shape path give the same response to a mass pushed in through the top
+  const MeshCollider cube_mesh = build_mesh_collider(
+      parse_obj("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 4 8 7 3\nf 1 5 8 4\nf 2 3 7 6\n",
+                "cube.obj"),
+      {0, 0, 0}, 1.0, 0.4, "cube.obj");
+  MeshCollider mesh = cube_mesh;
+  Box box;
+  box.center = {0.5, 0.5, 0.5};
+  box.friction = 0.4;
+  Motion m;
+  m.velocity = {0.3, 0.1, 0};
+  m.spin_axis = Vec3(0.2, 1, 0.1).normalized();
+  m.spin_rate = 2.0;
+  mesh.motion = box.motion = m;
+  const double t0 = 0.25, t1 = 0.26;
+  // a mass that was on the top face at t0 and is pushed 5 mm into it at t1
+  const RigidPose start = m.pose({0.5, 0.5, 0.5}, t0), end = m.pose({0.5, 0.5, 0.5}, t1);
+  const Vec3 last = start.apply({0.4, 1.0 + surface_offset, 0.6});
+  const Vec3 pos = end.apply({0.45, 0.995, 0.62});
+  const Vec3 by_mesh = ShapeInStep(mesh, t0, t1).collide(pos, last);
+  const Vec3 by_box = ShapeInStep(box, t0, t1).collide(pos, last);
+  expect_near(by_mesh, by_box, 1e-12);
+  EXPECT_GT((by_mesh - pos).norm(), 1e-3);  // it was pushed out
 }
 
 // ---- cloths on moving shapes ----

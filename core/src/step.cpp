@@ -232,15 +232,16 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
 }
 
 // Each collider sweeps the range in turn (masses are independent, so this is
-// collide_all per mass with the loops swapped): the shape's poses for the
-// step [t0, t1] are computed once per sweep, and a sweep is one shape's loop.
+// collide_all per mass with the loops swapped): the shape is made ready for
+// the step [t0, t1] once per sweep (its pose, when it moves), and a sweep is
+// one shape's loop.
 void collide_range(const ClothModel& model, const Colliders& colliders, ClothState& state, double t0,
                    double t1, Range r) {
   for_each_collider(colliders, [&](const auto& shape) {
-    const StepPoses poses = step_poses(shape, t0, t1);
+    const ShapeInStep ready(shape, t0, t1);
     for (int i = r.begin; i < r.end; ++i) {
       if (model.pinned[i]) continue;
-      state.set(i, collide_posed(shape, poses, state.get(i), state.get_last(i)));
+      state.set(i, ready.collide(state.get(i), state.get_last(i)));
     }
   });
 }

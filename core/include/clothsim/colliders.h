@@ -89,12 +89,71 @@ StepPoses step_poses(const Shape& shape, double t0, double t1) {
   return step_poses(shape.motion, motion_centre(shape), t0, t1);
 }
 
-// One shape's response over the step whose poses are `poses` (moving frame when it moves).
-template <class Shape>
-Vec3 collide_posed(const Shape& shape, const StepPoses& poses, const Vec3& position, const Vec3& last_position) {
-  return collide_in_motion(poses, position, last_position,
-                           [&](const Vec3& p, const Vec3& last) { return collide_shape(shape, p, last); });
+// A shape moved by a rigid pose.
+inline Sphere posed(Sphere s, const RigidPose& x) {
+  s.origin = x.apply(s.origin);
+  return s;
 }
+inline Plane posed(Plane s, const RigidPose& x) {
+  s.point = x.apply(s.point);
+  s.normal = x.rotation * s.normal;
+  return s;
+}
+inline Box posed(Box s, const RigidPose& x) {
+  s.center = x.apply(s.center);
+  s.rotation = x.rotation * s.rotation;
+  return s;
+}
+inline Capsule posed(Capsule s, const RigidPose& x) {
+  s.a = x.apply(s.a);
+  s.b = x.apply(s.b);
+  return s;
+}
+
+// One shape made ready for the step [t0, t1], once per sweep. Static, it
+// calls the shape's response as it is (bit for bit as before motion existed).
+// Moving, the response runs in the collider's frame (docs/motion.md): the
+// shape at its pose at t1, and the last position carried by the collider's
+// motion over the step, last' = X_t1 X_t0^-1 last, so
+// new = last' + (1 - friction) (target - last') and friction drags the mass along.
+template <class Shape>
+class ShapeInStep {
+ public:
+  ShapeInStep(const Shape& shape, double t0, double t1) : shape_(shape) {
+    const StepPoses poses = step_poses(shape, t0, t1);
+    moving_ = poses.moving;
+    if (!moving_) return;
+    carry_.rotation = poses.end.rotation * poses.start.rotation.transpose();
+    carry_.translation = poses.end.translation - carry_.rotation * poses.start.translation;
+    at_end_ = posed(shape, poses.end);
+  }
+  Vec3 collide(const Vec3& position, const Vec3& last_position) const {
+    if (!moving_) return collide_shape(shape_, position, last_position);
+    return collide_shape(at_end_, position, carry_.apply(last_position));
+  }
+
+ private:
+  const Shape& shape_;
+  bool moving_ = false;
+  RigidPose carry_;
+  Shape at_end_;
+};
+
+// A mesh is not copied to its pose: the mass goes into its base frame instead
+// (collide_in_motion), which is the same response.
+template <>
+class ShapeInStep<MeshCollider> {
+ public:
+  ShapeInStep(const MeshCollider& mesh, double t0, double t1) : mesh_(mesh), poses_(step_poses(mesh, t0, t1)) {}
+  Vec3 collide(const Vec3& position, const Vec3& last_position) const {
+    return collide_in_motion(poses_, position, last_position,
+                             [&](const Vec3& p, const Vec3& last) { return collide_mesh(mesh_, p, last); });
+  }
+
+ private:
+  const MeshCollider& mesh_;
+  StepPoses poses_;
+};
 
 // Calls visit(shape) for every shape, in the order spheres, planes, boxes, capsules, meshes.
 template <class Visit>
@@ -111,7 +170,7 @@ void for_each_collider(const Colliders& colliders, Visit&& visit) {
 inline Vec3 collide_all(const Colliders& colliders, Vec3 position, const Vec3& last_position, double t0 = 0.0,
                         double t1 = 0.0) {
   for_each_collider(colliders, [&](const auto& shape) {
-    position = collide_posed(shape, step_poses(shape, t0, t1), position, last_position);
+    position = ShapeInStep(shape, t0, t1).collide(position, last_position);
   });
   return position;
 }

@@ -64,12 +64,14 @@ struct StepPoses {
 };
 StepPoses step_poses(const Motion& motion, const Vec3& centre, double t0, double t1);
 
-// Collides a mass with a (possibly moving) shape: `collide(position,
-// last_position)` is the shape's static response in its base frame. A
-// static shape calls it directly (bit for bit as before motion existed);
-// a moving one sees the last position carried by its motion over the step,
-// so friction drags the mass along: new = last' + (1 - f)(target - last'),
-// last' = end(start^-1(last)).
+// Collides a mass with a (possibly moving) shape in the shape's base frame:
+// `collide(position, last_position)` is its static response there. A static
+// shape calls it directly; a moving one sees the position at the end pose
+// and the last position at the start pose, which in world terms is the
+// response to the shape at its end pose with the last position carried by
+// its motion over the step, last' = end(start^-1(last)):
+// new = last' + (1 - f)(target - last'). Used for meshes (colliders.h
+// moves the other shapes to their pose instead, which is cheaper).
 template <class Collide>
 Vec3 collide_in_motion(const StepPoses& poses, const Vec3& position, const Vec3& last_position,
                        Collide&& collide) {
