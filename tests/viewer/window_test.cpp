@@ -356,6 +356,12 @@ TEST(ViewerWindow, BadKeyScriptExitsWith2) {
   EXPECT_NE(r.err.find("unknown key"), std::string::npos) << describe(r);
 }
 
+TEST(ViewerWindow, BadMouseScriptExitsWith2) {
+  const ViewerRun r = run_clothsim("-f '" + scene("pinned2") + "' --frames 1 --mouse '3:poke:1:2'", false);
+  EXPECT_EQ(r.rc, 2) << describe(r);
+  EXPECT_NE(r.err.find("--mouse item '3:poke:1:2': unknown action"), std::string::npos) << describe(r);
+}
+
 TEST(ViewerWindow, BadSceneExitsWith2BeforeOpeningAWindow) {
   const ViewerRun r = run_clothsim("-f '" + scene("no-such-scene") + "' --frames 1", false);
   EXPECT_EQ(r.rc, 2) << describe(r);
