@@ -56,6 +56,20 @@ TEST(SimSessionInput, GrabbedVertexReachesTheTargetAndIsLetGo) {
   EXPECT_NE(s.state().get(i), next);
 }
 
+TEST(SimSessionInput, ReleasedVertexLeavesAtTheSpeedItWasPulled) {
+  SimSession s(scene("pinned2.json"), std::nullopt, 1);
+  s.params().gravity = Vec3::Zero();  // only the pull and the springs move it
+  const int i = s.model().index(25, 25);
+  const Vec3 start = s.state().get(i);
+  s.grab(i, start + Vec3(0, 0.03, 0));  // 3 cm up over one frame of 30 steps
+  s.advance_frame();
+  s.release();
+  const int steps = s.params().simulation_steps;
+  // its Verlet velocity is the pull's: 1 mm per step
+  EXPECT_NEAR((s.state().get(i) - s.state().get_last(i) - Vec3(0, 0.03 / steps, 0)).norm(), 0, 1e-15);
+  EXPECT_NEAR((s.state().get(i) - (start + Vec3(0, 0.03, 0))).norm(), 0, 1e-15);  // released where it was held
+}
+
 TEST(SimSessionInput, GrabbingAPinnedVertexKeepsItPinnedAfterRelease) {
   SimSession s(scene("pinned2.json"), std::nullopt, 1);
   const int corner = s.model().index(0, 0);

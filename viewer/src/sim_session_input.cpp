@@ -20,13 +20,18 @@ void SimSession::grab(int i, const Vec3& target) {
   grabbed_was_pinned_ = model_.pinned.at(i) != 0;
   model_.set_pinned(i, true);  // the step leaves it where we put it
   grab_target_ = target;
+  grab_step_ = Vec3::Zero();
 }
 
 void SimSession::set_grab_target(const Vec3& target) { grab_target_ = target; }
 
 void SimSession::release() {
   if (!grabbed_) return;
-  model_.set_pinned(*grabbed_, grabbed_was_pinned_);
+  const int i = *grabbed_;
+  model_.set_pinned(i, grabbed_was_pinned_);
+  // Verlet's velocity is position - last: let go, it keeps the pull's speed
+  const Vec3 last = state_.get(i) - grab_step_;
+  for (int axis = 0; axis < 3; ++axis) state_.last_position[axis][i] = last[axis];
   grabbed_.reset();
 }
 
@@ -34,6 +39,7 @@ void SimSession::hold_grabbed(int step, int steps) {
   // a straight line over the frame: the springs see a smooth pull, not a jump
   const double f = double(step + 1) / steps;
   state_.set(*grabbed_, grab_from_ + f * (grab_target_ - grab_from_));
+  grab_step_ = (grab_target_ - grab_from_) / steps;
 }
 
 Motion& SimSession::motion_of(const ColliderRef& ref) {

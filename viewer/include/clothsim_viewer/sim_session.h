@@ -55,7 +55,7 @@ class SimSession {
   void set_pinned(int i, bool pin);
   // Holds mass i: pinned while held, and over each frame's steps moved in a
   // straight line from where it is to the target. release() lets it go (back
-  // to its own pin state).
+  // to its own pin state), moving as fast as it was pulled in the last frame.
   void grab(int i, const Vec3& target);
   void set_grab_target(const Vec3& target);
   void release();
@@ -89,6 +89,7 @@ class SimSession {
   std::optional<int> grabbed_;
   bool grabbed_was_pinned_ = false;
   Vec3 grab_target_{0, 0, 0}, grab_from_{0, 0, 0};
+  Vec3 grab_step_{0, 0, 0};  // m, how far the held mass moved per step in the last frame
 
   // the stats window being accumulated
   double window_wall_ = 0, window_step_wall_ = 0, window_sim_time_ = 0;
