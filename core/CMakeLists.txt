@@ -18,6 +18,7 @@ add_library(clothsim_core
   src/triangle_collision.cpp
   src/robust_self_collision.cpp
   src/crossings.cpp
+  src/motion.cpp
 )
 target_include_directories(clothsim_core PUBLIC include)
 target_link_libraries(clothsim_core

@@ -306,12 +306,19 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
   }
 }
 
-void collide_range(const ClothModel& model, const Colliders& colliders, ClothState& state, Range r) {
-  if (colliders.empty()) return;
-  for (int i = r.begin; i < r.end; ++i) {
-    if (model.pinned[i]) continue;
-    state.set(i, collide_all(colliders, state.get(i), state.get_last(i)));
-  }
+// Each collider sweeps the range in turn (masses are independent, so this is
+// collide_all per mass with the loops swapped): the shape is made ready for
+// the step [t0, t1] once per sweep (its pose, when it moves), and a sweep is
+// one shape's loop.
+void collide_range(const ClothModel& model, const Colliders& colliders, ClothState& state, double t0,
+                   double t1, Range r) {
+  for_each_collider(colliders, [&](const auto& shape) {
+    const ShapeInStep ready(shape, t0, t1);
+    for (int i = r.begin; i < r.end; ++i) {
+      if (model.pinned[i]) continue;
+      state.set(i, ready.collide(state.get(i), state.get_last(i)));
+    }
+  });
 }
 
 }  // namespace
@@ -365,8 +372,8 @@ void self_collide(const ClothModel& model, const SimParams& params, ClothState& 
 }
 
 void collide_objects(const ClothModel& model, const Colliders& colliders, ClothState& state,
-                     const StepWorkspace&) {
-  collide_range(model, colliders, state, {0, model.particle_count});
+                     const StepWorkspace&, double dt) {
+  collide_range(model, colliders, state, state.time, state.time + dt, {0, model.particle_count});
 }
 
 Vec3 self_collision_push(const Vec3& pi, const Vec3& pj, double thickness) {
@@ -519,8 +526,8 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
         }
         sync(prof.self_collision);
       }
-      // push masses out of spheres and back over planes
-      collide_range(model, colliders, state, mine);
+      // push masses out of the colliders, at their poses over this step (state.time is its start)
+      collide_range(model, colliders, state, state.time, state.time + params.dt(), mine);
       sync(prof.colliders);
       // springs past the tear limit break (docs/tearing.md), then no spring
       // longer than 1.1 rest length (sequential, see enforce_provot)

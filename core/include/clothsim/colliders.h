@@ -1,12 +1,14 @@
 #pragma once
-// Static collision shapes (Part 3). Each shape's response is a pure function
-// of the mass's position and last position; the step applies them in turn.
+// Collision shapes (Part 3). Each shape's response is a pure function of the
+// mass's position and last position; the step applies them in turn. A shape
+// with a Motion moves (motion.h): the response then runs in its moving frame.
 #include <vector>
 
 #include "clothsim/box_collider.h"
 #include "clothsim/capsule_collider.h"
 #include "clothsim/collision_response.h"
 #include "clothsim/mesh_collider.h"
+#include "clothsim/motion.h"
 #include "clothsim/vec3.h"
 
 namespace clothsim {
@@ -15,12 +17,14 @@ struct Sphere {
   Vec3 origin{0, 0, 0};
   double radius = 1.0;    // m
   double friction = 0.0;  // 0 (none) .. 1 (sticks)
+  Motion motion;          // about `origin`
 };
 
 struct Plane {
   Vec3 point{0, 0, 0};
   Vec3 normal{0, 1, 0};   // unit length (the loader normalises it)
   double friction = 0.0;
+  Motion motion;          // about `point`
 };
 
 struct Colliders {
@@ -65,13 +69,109 @@ inline Vec3 collide_plane(const Plane& plane, const Vec3& position, const Vec3& 
   return last_position + (1.0 - plane.friction) * (target - last_position);
 }
 
-// Applies every shape, in the order spheres, planes, boxes, capsules, meshes.
-inline Vec3 collide_all(const Colliders& colliders, Vec3 position, const Vec3& last_position) {
-  for (const Sphere& s : colliders.spheres) position = collide_sphere(s, position, last_position);
-  for (const Plane& p : colliders.planes) position = collide_plane(p, position, last_position);
-  for (const Box& b : colliders.boxes) position = collide_box(b, position, last_position);
-  for (const Capsule& c : colliders.capsules) position = collide_capsule(c, position, last_position);
-  for (const MeshCollider& m : colliders.meshes) position = collide_mesh(m, position, last_position);
+// Each shape's static response by one name, for the generic code below.
+inline Vec3 collide_shape(const Sphere& s, const Vec3& p, const Vec3& last) { return collide_sphere(s, p, last); }
+inline Vec3 collide_shape(const Plane& s, const Vec3& p, const Vec3& last) { return collide_plane(s, p, last); }
+inline Vec3 collide_shape(const Box& s, const Vec3& p, const Vec3& last) { return collide_box(s, p, last); }
+inline Vec3 collide_shape(const Capsule& s, const Vec3& p, const Vec3& last) { return collide_capsule(s, p, last); }
+inline Vec3 collide_shape(const MeshCollider& s, const Vec3& p, const Vec3& last) { return collide_mesh(s, p, last); }
+
+// The point each shape's spin turns about (and the one the viewer drags).
+inline Vec3 motion_centre(const Sphere& s) { return s.origin; }
+inline Vec3 motion_centre(const Plane& s) { return s.point; }
+inline Vec3 motion_centre(const Box& s) { return s.center; }
+inline Vec3 motion_centre(const Capsule& s) { return 0.5 * (s.a + s.b); }
+inline Vec3 motion_centre(const MeshCollider& s) { return 0.5 * (s.bvh.bounds().lo + s.bvh.bounds().hi); }
+
+// The shape's poses over the step [t0, t1].
+template <class Shape>
+StepPoses step_poses(const Shape& shape, double t0, double t1) {
+  return step_poses(shape.motion, motion_centre(shape), t0, t1);
+}
+
+// A shape moved by a rigid pose.
+inline Sphere posed(Sphere s, const RigidPose& x) {
+  s.origin = x.apply(s.origin);
+  return s;
+}
+inline Plane posed(Plane s, const RigidPose& x) {
+  s.point = x.apply(s.point);
+  s.normal = x.rotation * s.normal;
+  return s;
+}
+inline Box posed(Box s, const RigidPose& x) {
+  s.center = x.apply(s.center);
+  s.rotation = x.rotation * s.rotation;
+  return s;
+}
+inline Capsule posed(Capsule s, const RigidPose& x) {
+  s.a = x.apply(s.a);
+  s.b = x.apply(s.b);
+  return s;
+}
+
+// One shape made ready for the step [t0, t1], once per sweep. Static, it
+// calls the shape's response as it is (bit for bit as before motion existed).
+// Moving, the response runs in the collider's frame (docs/motion.md): the
+// shape at its pose at t1, and the last position carried by the collider's
+// motion over the step, last' = X_t1 X_t0^-1 last, so
+// new = last' + (1 - friction) (target - last') and friction drags the mass along.
+template <class Shape>
+class ShapeInStep {
+ public:
+  ShapeInStep(const Shape& shape, double t0, double t1) : shape_(shape) {
+    const StepPoses poses = step_poses(shape, t0, t1);
+    moving_ = poses.moving;
+    if (!moving_) return;
+    carry_.rotation = poses.end.rotation * poses.start.rotation.transpose();
+    carry_.translation = poses.end.translation - carry_.rotation * poses.start.translation;
+    at_end_ = posed(shape, poses.end);
+  }
+  Vec3 collide(const Vec3& position, const Vec3& last_position) const {
+    if (!moving_) return collide_shape(shape_, position, last_position);
+    return collide_shape(at_end_, position, carry_.apply(last_position));
+  }
+
+ private:
+  const Shape& shape_;
+  bool moving_ = false;
+  RigidPose carry_;
+  Shape at_end_;
+};
+
+// A mesh is not copied to its pose: the mass goes into its base frame instead
+// (collide_in_motion), which is the same response.
+template <>
+class ShapeInStep<MeshCollider> {
+ public:
+  ShapeInStep(const MeshCollider& mesh, double t0, double t1) : mesh_(mesh), poses_(step_poses(mesh, t0, t1)) {}
+  Vec3 collide(const Vec3& position, const Vec3& last_position) const {
+    return collide_in_motion(poses_, position, last_position,
+                             [&](const Vec3& p, const Vec3& last) { return collide_mesh(mesh_, p, last); });
+  }
+
+ private:
+  const MeshCollider& mesh_;
+  StepPoses poses_;
+};
+
+// Calls visit(shape) for every shape, in the order spheres, planes, boxes, capsules, meshes.
+template <class Visit>
+void for_each_collider(const Colliders& colliders, Visit&& visit) {
+  for (const Sphere& s : colliders.spheres) visit(s);
+  for (const Plane& p : colliders.planes) visit(p);
+  for (const Box& b : colliders.boxes) visit(b);
+  for (const Capsule& c : colliders.capsules) visit(c);
+  for (const MeshCollider& m : colliders.meshes) visit(m);
+}
+
+// Applies every shape in that order to a mass stepping over [t0, t1] (moving
+// shapes at their poses then; static ones ignore the times).
+inline Vec3 collide_all(const Colliders& colliders, Vec3 position, const Vec3& last_position, double t0 = 0.0,
+                        double t1 = 0.0) {
+  for_each_collider(colliders, [&](const auto& shape) {
+    position = ShapeInStep(shape, t0, t1).collide(position, last_position);
+  });
   return position;
 }
 
