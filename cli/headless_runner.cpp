@@ -1,6 +1,7 @@
 #include "headless_runner.h"
 
 #include <chrono>
+#include <optional>
 #include <cmath>
 #include <ostream>
 #include <string>
@@ -10,7 +11,7 @@
 #include "clothsim/atomic_file.h"
 #include "clothsim/cloth_metrics.h"
 #include "clothsim/errors.h"
-#include "clothsim/obj_export.h"
+#include "clothsim/obj_sequence.h"
 #include "clothsim/scene.h"
 #include "clothsim/step.h"
 
@@ -72,11 +73,8 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
   ClothState state = model.initial_state();
   StepWorkspace ws(model);
   ws.threads = o.threads;
-  const bool exporting = !o.export_dir.empty();
-  if (exporting) {
-    prepare_output_directory(o.export_dir, o.force);
-    write_obj(obj_frame_path(o.export_dir, 0), model, state);
-  }
+  std::optional<ObjSequence> exporter;
+  if (!o.export_dir.empty()) exporter.emplace(o.export_dir, o.export_every, o.force, model, state);
 
   Progress progress(progress_out, o.progress_bar, total_frames);
   Instability instability;
@@ -88,7 +86,7 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
     ++frame;
     instability = check_stability(model, state);
     if (instability.unstable) break;  // nothing non-finite reaches an export
-    if (exporting && frame % o.export_every == 0) write_obj(obj_frame_path(o.export_dir, frame), model, state);
+    if (exporter) exporter->after_frame(model, state);
     progress.update(frame, state.time / std::max(elapsed(), 1e-9));
   }
   const double wall = elapsed();

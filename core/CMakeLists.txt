@@ -9,11 +9,13 @@ add_library(clothsim_core
   src/cloth_metrics.cpp
   src/cloth_mesh.cpp
   src/obj_export.cpp
+  src/obj_sequence.cpp
   src/atomic_file.cpp
   src/scene_loader.cpp
   src/bvh.cpp
   src/obj_loader.cpp
   src/mesh_collider.cpp
+  src/shading.cpp
 )
 target_include_directories(clothsim_core PUBLIC include)
 target_link_libraries(clothsim_core

@@ -2,11 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <vector>
 #include <sstream>
 
 #include "clothsim/atomic_file.h"
 #include "clothsim/errors.h"
+#include "clothsim/obj_sequence.h"
 
 namespace clothsim {
 namespace {
@@ -82,6 +85,38 @@ TEST(ObjExport, UnwritablePathFailsAndKeepsTheEarlierFile) {
   } catch (const ExportError& e) {
     EXPECT_NE(std::string(e.what()).find("keep.txt/x.obj: Not a directory"), std::string::npos) << e.what();
   }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ObjSequence, WritesFrameZeroThenEveryKthFrameWithTheStateOfThatFrame) {
+  const auto dir = fresh_dir("obj_sequence");
+  ClothSpec spec;
+  spec.num_width_points = spec.num_height_points = 3;
+  const ClothModel model = build_cloth_model(spec);
+  ClothState state = model.initial_state();
+  ObjSequence seq(dir, 3, false, model, state);
+  EXPECT_EQ(seq.files_written(), 1);
+  std::vector<bool> written;
+  for (int frame = 1; frame <= 7; ++frame) {
+    state.position[1][0] = -0.1 * frame;  // a mark of the frame in mass 0's y
+    written.push_back(seq.after_frame(model, state));
+  }
+  EXPECT_EQ(written, (std::vector<bool>{false, false, true, false, false, true, false}));
+  EXPECT_EQ(seq.frames(), 7);
+  EXPECT_EQ(seq.files_written(), 3);
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"frame_000000.obj", "frame_000003.obj", "frame_000006.obj"}));
+  // each file holds the state of its own frame (mass 0 is the first vertex)
+  state.position[1][0] = -0.6;
+  std::ifstream in(dir / "frame_000006.obj");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find(cloth_to_obj(model, state)), std::string::npos);
+  // a second sequence into the same directory needs force; a bad interval is refused
+  EXPECT_THROW(ObjSequence(dir, 1, false, model, state), ExportError);
+  EXPECT_THROW(ObjSequence(dir, 0, true, model, state), Error);
   std::filesystem::remove_all(dir);
 }
 

@@ -146,6 +146,52 @@ TEST(SceneLoaderErrors, NonFiniteAndOutOfRangeValues) {
   expect_error(with_cloth(R"(, "simulation_steps": 0)"), "simulation_steps", "from 1 to 100000");
 }
 
+TEST(SceneLoader, ShadingKeyDefaultsAndValues) {
+  const Scene plain = parse_scene(with_cloth(""), "plain.json");
+  EXPECT_EQ(plain.shading.mode, ShadingMode::shaded);
+  EXPECT_TRUE(plain.shading.shadows);
+  EXPECT_DOUBLE_EQ(plain.shading.texture_repeat, 1.0);
+  EXPECT_TRUE(plain.shading.texture.empty());
+  const Scene s = parse_scene(with_cloth(R"(, "shading": {"mode": "displacement", "shadows": false,
+      "texture_repeat": 3, "bump_strength": 2.5, "displacement": 0.05})"), "s.json");
+  EXPECT_EQ(s.shading.mode, ShadingMode::displacement);
+  EXPECT_FALSE(s.shading.shadows);
+  EXPECT_DOUBLE_EQ(s.shading.texture_repeat, 3.0);
+  EXPECT_DOUBLE_EQ(s.shading.bump_strength, 2.5);
+  EXPECT_DOUBLE_EQ(s.shading.displacement, 0.05);
+  for (int k = 0; k < shading_mode_count; ++k) {
+    const auto mode = static_cast<ShadingMode>(k);
+    const Scene m = parse_scene(with_cloth(R"(, "shading": {"mode": ")" + std::string(shading_mode_name(mode)) +
+                                           "\"}"),
+                                "m.json");
+    EXPECT_EQ(m.shading.mode, mode) << shading_mode_name(mode);
+  }
+}
+
+TEST(SceneLoader, ShadingTextureIsRelativeToTheSceneFile) {
+  const auto dir = std::filesystem::temp_directory_path() / "clothsim_shading_texture_test";
+  std::filesystem::create_directories(dir / "tex");
+  std::ofstream(dir / "tex" / "a.png") << "not checked here: the viewer decodes it";
+  const Scene s = parse_scene(with_cloth(R"(, "shading": {"mode": "textured", "texture": "tex/a.png"})"),
+                              (dir / "scene.json").string());
+  EXPECT_EQ(s.shading.texture, dir / "tex" / "a.png");
+  expect_error(with_cloth(R"(, "shading": {"texture": "no_such.png"})"), "shading.texture",
+               "cannot find the texture file no_such.png");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SceneLoaderErrors, BadShadingValues) {
+  expect_error(with_cloth(R"(, "shading": {"mode": "glossy"})"), "shading.mode",
+               R"(expected "wireframe", "normals", "shaded", "textured", "bump", "displacement" or "mirror", got string "glossy")");
+  expect_error(with_cloth(R"(, "shading": {"mode": 3})"), "shading.mode", "got number 3");
+  expect_error(with_cloth(R"(, "shading": {"shadows": "yes"})"), "shading.shadows", "expected true or false");
+  expect_error(with_cloth(R"(, "shading": {"texture_repeat": 0})"), "shading.texture_repeat", "in [0.01, 1000]");
+  expect_error(with_cloth(R"(, "shading": {"displacement": -1})"), "shading.displacement", "in [0, 1] (m)");
+  expect_error(with_cloth(R"(, "shading": {"texture": 7})"), "shading.texture", "expected the path of a PNG file");
+  expect_error(with_cloth(R"(, "shading": {"shadow": true})"), "shading.shadow", "unknown key");
+  expect_error(with_cloth(R"(, "shading": "mirror")"), "shading", "expected an object");
+}
+
 TEST(SceneLoaderErrors, GridTooLargeForMemoryIsRefusedWithTheEstimate) {
   expect_error(R"({"cloth": {"width": 1, "height": 1, "num_width_points": 100000, "num_height_points": 100000}})",
                "cloth.num_width_points", "a 100000 x 100000 grid needs about 4768.4 GiB, more than the limit of 2.0 GiB");

@@ -315,6 +315,42 @@ Wind read_wind(const Reader& r, const json& w) {
   return wind;
 }
 
+// "shading": {"mode": "textured", "shadows": true, ...}: how the viewer draws the
+// scene (docs/shading.md). "texture" is relative to the scene file's directory
+// and must exist; the viewer decodes it.
+ShadingSpec read_shading(const Reader& r, const json& v, const std::filesystem::path& scene_dir) {
+  const std::string path = "shading";
+  r.require_object(v, path);
+  r.reject_unknown_keys(v, path, {"mode", "shadows", "texture_repeat", "bump_strength", "displacement", "texture"});
+  ShadingSpec spec;
+  if (v.contains("mode")) {
+    const json& m = v["mode"];
+    const auto mode = m.is_string() ? shading_mode_from_name(m.get<std::string>()) : std::nullopt;
+    if (!mode)
+      r.fail("shading.mode",
+             "expected \"wireframe\", \"normals\", \"shaded\", \"textured\", \"bump\", \"displacement\" or "
+             "\"mirror\", got " + describe(m));
+    spec.mode = *mode;
+  }
+  if (v.contains("shadows")) spec.shadows = r.boolean(v["shadows"], "shading.shadows");
+  if (v.contains("texture_repeat"))
+    spec.texture_repeat = r.number_in(v["texture_repeat"], "shading.texture_repeat", 0.01, 1000.0, "in [0.01, 1000]");
+  if (v.contains("bump_strength"))
+    spec.bump_strength = r.number_in(v["bump_strength"], "shading.bump_strength", 0.0, 10.0, "in [0, 10]");
+  if (v.contains("displacement"))
+    spec.displacement = r.number_in(v["displacement"], "shading.displacement", 0.0, 1.0, "in [0, 1] (m)");
+  if (v.contains("texture")) {
+    const json& t = v["texture"];
+    if (!t.is_string() || t.get<std::string>().empty())
+      r.fail("shading.texture", "expected the path of a PNG file, got " + describe(t));
+    spec.texture = scene_dir / t.get<std::string>();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(spec.texture, ec))
+      r.fail("shading.texture", "cannot find the texture file " + spec.texture.string());
+  }
+  return spec;
+}
+
 void read_simulation_keys(const Reader& r, const json& root, Scene& scene) {
   SimParams& params = scene.params;
   if (root.contains("wind")) params.wind = read_wind(r, root["wind"]);
@@ -351,7 +387,7 @@ Scene parse_scene(std::string_view json_text, const std::string& source) {
   if (!root.is_object()) r.fail("", "expected a JSON object at the top level, got " + describe(root));
   r.reject_unknown_keys(root, "",
                         {"cloth", "sphere", "plane", "box", "capsule", "mesh", "frames_per_sec",
-                         "simulation_steps", "gravity", "seed", "self_collision", "wind", "description"});
+                         "simulation_steps", "gravity", "seed", "self_collision", "wind", "shading", "description"});
   Scene scene;
   scene.source = source;
   read_cloth(r, r.required(root, "", "cloth"), scene);
@@ -376,6 +412,8 @@ Scene parse_scene(std::string_view json_text, const std::string& source) {
       scene.colliders.meshes.push_back(read_mesh(r, o, p, std::filesystem::path(source).parent_path()));
     });
   read_simulation_keys(r, root, scene);
+  if (root.contains("shading"))
+    scene.shading = read_shading(r, root["shading"], std::filesystem::path(source).parent_path());
   if (root.contains("description") && !root["description"].is_string())
     r.fail("description", "expected a string, got " + describe(root["description"]));
   return scene;

@@ -9,6 +9,7 @@
 
 #include "clothsim/cloth_model.h"
 #include "clothsim/colliders.h"
+#include "clothsim/shading.h"
 #include "clothsim/sim_params.h"
 
 namespace clothsim {
@@ -18,6 +19,7 @@ struct Scene {
   ClothSpec cloth;
   SimParams params;
   Colliders colliders;
+  ShadingSpec shading;  // how the viewer draws it (the "shading" key)
 };
 
 // Grids whose estimated memory exceeds this are refused (bytes).
