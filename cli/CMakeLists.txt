@@ -9,6 +9,7 @@ target_link_libraries(clothsim PRIVATE clothsim_cli_lib clothsim_options CLI11::
 if(TARGET clothsim_viewer)
   target_link_libraries(clothsim PRIVATE clothsim_viewer)
   target_compile_definitions(clothsim PRIVATE CLOTHSIM_HAS_VIEWER)
+  add_dependencies(clothsim clothsim_textures)
 endif()
 # The binary sits at the top of the build tree, beside the copied scene/ and shaders/.
 set_target_properties(clothsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -29,7 +29,8 @@ int main(int argc, char** argv) {
   app.add_option("--frames", frames, "Frames to simulate (headless), or to run before exiting (viewer)");
   app.add_option("--seconds", seconds, "Simulated seconds to run (headless; default 5)");
   app.add_option("--seed", seed, "Seed of the vertical cloth's random z offsets (overrides the scene)");
-  app.add_option("--export-obj", export_dir, "Directory for OBJ frames: frame_000000.obj, ...");
+  app.add_option("--export-obj", export_dir,
+                 "Directory for OBJ frames: frame_000000.obj, ... (headless, or the viewer from its start)");
   app.add_option("--every", run.export_every, "Export every K-th frame (default 1)");
   app.add_option("--summary", summary_file, "Also write the summary as JSON to this file");
   app.add_flag("--force", run.force, "Allow writing into an existing, non-empty export directory");
@@ -38,9 +39,10 @@ int main(int argc, char** argv) {
   app.add_option("--keys", keys,
                  "Viewer: scripted key presses 'FRAME:KEY,...' pressed at the start of displayed frame FRAME\n"
                  "(0-based), e.g. '5:P,6:N,9:R'. Keys: P pause, N one frame while paused, R restart,\n"
-                 "S screenshot, 1/2/3 wireframe/normals/shaded, H hide panel, SPACE reset camera, ESC quit;\n"
+                 "S screenshot, 1..7 wireframe/normals/shaded/textured/bump/displacement/mirror, O shadows,\n"
+                 "E OBJ export on/off, V recording on/off, H hide panel, SPACE reset camera, ESC quit;\n"
                  "script only: STRUCTURAL SHEARING BENDING SELFCOLLISION toggle, STATE prints a state line");
-  app.add_option("--record", record_dir, "Viewer: save every frame as PNG into this directory");
+  app.add_option("--record", record_dir, "Viewer: save every frame as PNG into this directory (and DIR/video.mp4 when ffmpeg is on PATH)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -69,6 +71,9 @@ int main(int argc, char** argv) {
     view.screenshot_path = screenshot;
     view.keys = keys;
     view.record_dir = record_dir;
+    view.export_dir = export_dir;
+    view.export_every = run.export_every;
+    view.force = run.force;
     view.threads = run.threads;
     return clothsim::run_viewer(view);
 #else

@@ -12,6 +12,8 @@ add_library(clothsim_viewer_logic STATIC
   src/key_script.cpp
   src/mesh_buffers.cpp
   src/sim_session.cpp
+  src/light_view.cpp
+  src/capture.cpp
 )
 target_include_directories(clothsim_viewer_logic PUBLIC include PRIVATE src)
 target_link_libraries(clothsim_viewer_logic PUBLIC clothsim_core PRIVATE clothsim_options)
@@ -52,6 +54,8 @@ add_library(clothsim_viewer STATIC
   src/shader_program.cpp
   src/panel.cpp
   src/screenshot.cpp
+  src/texture.cpp
+  src/shadow_map.cpp
   ${IMGUI_BACKEND_SOURCES}
 )
 target_include_directories(clothsim_viewer PUBLIC include PRIVATE src /usr/include/imgui/backends)

@@ -34,7 +34,8 @@ void drop_callback(GLFWwindow* w, int count, const char** paths) {
 App::App(const ViewerOptions& options, std::vector<ScriptedKey> script, SimSession& session, Window& window)
     : options_(options), script_(std::move(script)), session_(session), window_(window),
       panel_(options.data_dir / "scene") {
-  renderer_.emplace(options.data_dir / "shaders");
+  renderer_.emplace(options.data_dir / "shaders", options.data_dir / "textures");
+  ffmpeg_ = find_ffmpeg();
   GLFWwindow* w = window_.handle();
   glfwSetWindowUserPointer(w, this);
   // ours first: ImGui's backend chains to them when it installs its own
@@ -71,6 +72,13 @@ void App::on_key(int key, int action, int) {
     case GLFW_KEY_1: pending_.push_back(ViewerAction::mode_wireframe); break;
     case GLFW_KEY_2: pending_.push_back(ViewerAction::mode_normals); break;
     case GLFW_KEY_3: pending_.push_back(ViewerAction::mode_shaded); break;
+    case GLFW_KEY_4: pending_.push_back(ViewerAction::mode_textured); break;
+    case GLFW_KEY_5: pending_.push_back(ViewerAction::mode_bump); break;
+    case GLFW_KEY_6: pending_.push_back(ViewerAction::mode_displacement); break;
+    case GLFW_KEY_7: pending_.push_back(ViewerAction::mode_mirror); break;
+    case GLFW_KEY_O: if (!repeat) pending_.push_back(ViewerAction::toggle_shadows); break;
+    case GLFW_KEY_E: if (!repeat) pending_.push_back(ViewerAction::toggle_obj_export); break;
+    case GLFW_KEY_V: if (!repeat) pending_.push_back(ViewerAction::toggle_recording); break;
     case GLFW_KEY_H: if (!repeat) pending_.push_back(ViewerAction::toggle_panel); break;
     default: break;
   }
@@ -124,6 +132,23 @@ void App::handle(ViewerAction action) {
     case ViewerAction::mode_wireframe: appearance_.mode = ShadingMode::wireframe; break;
     case ViewerAction::mode_normals: appearance_.mode = ShadingMode::normals; break;
     case ViewerAction::mode_shaded: appearance_.mode = ShadingMode::shaded; break;
+    case ViewerAction::mode_textured: appearance_.mode = ShadingMode::textured; break;
+    case ViewerAction::mode_bump: appearance_.mode = ShadingMode::bump; break;
+    case ViewerAction::mode_displacement: appearance_.mode = ShadingMode::displacement; break;
+    case ViewerAction::mode_mirror: appearance_.mode = ShadingMode::mirror; break;
+    case ViewerAction::toggle_shadows: appearance_.shadows = !appearance_.shadows; break;
+    case ViewerAction::toggle_obj_export:
+      if (obj_export_)
+        stop_obj_export();
+      else
+        start_obj_export(timestamped_name("clothsim-obj"), 1, false);
+      break;
+    case ViewerAction::toggle_recording:
+      if (recording_)
+        stop_recording();
+      else
+        start_recording(timestamped_name("clothsim-rec"));
+      break;
     case ViewerAction::toggle_panel: show_panel_ = !show_panel_; break;
     case ViewerAction::toggle_structural: params.enable_structural = !params.enable_structural; break;
     case ViewerAction::toggle_shearing: params.enable_shearing = !params.enable_shearing; break;
@@ -151,6 +176,7 @@ void App::load(const std::filesystem::path& path) {
   if (error.empty()) {
     panel_.set_error("");
     reported_instability_ = false;
+    if (obj_export_) stop_obj_export();  // the files would mix two cloths
     std::printf("clothsim: opened %s\n", path.string().c_str());
     std::fflush(stdout);
   } else {
@@ -175,6 +201,93 @@ bool App::save(const std::filesystem::path& path, bool announce) {
   return true;
 }
 
+void App::show_new_scene() {
+  renderer_->set_scene(session_.model(), session_.colliders(), session_.state());
+  camera_.frame(centroid(session_.state()), cloth_size(session_.model()));
+  apply_scene_look();
+  session_.scene_changed = false;
+}
+
+void App::apply_scene_look() {
+  // the scene's shading key picks the mode and the albedo; a texture that cannot be
+  // read leaves the shipped fabric and says why
+  appearance_.apply(session_.shading());
+  try {
+    renderer_->use_albedo(session_.shading().texture);
+  } catch (const Error& e) {
+    renderer_->use_albedo({});
+    panel_.set_error(std::string(e.what()) + "; showing the shipped fabric");
+    std::fprintf(stderr, "clothsim: %s; showing the shipped fabric\n", e.what());
+  }
+}
+
+void App::report_capture_error(const std::string& message) {
+  capture_error_ = message;
+  std::fprintf(stderr, "clothsim: %s\n", message.c_str());
+}
+
+void App::start_obj_export(const std::filesystem::path& dir, long every, bool force) {
+  try {
+    obj_export_.emplace(dir, every, force, session_.model(), session_.state());
+    capture_error_.clear();
+    std::printf("clothsim: exporting OBJ frames to %s (every %ld)\n", dir.c_str(), every);
+    std::fflush(stdout);
+  } catch (const Error& e) {
+    obj_export_.reset();
+    report_capture_error(e.what());
+  }
+}
+
+void App::stop_obj_export() {
+  std::printf("clothsim: OBJ export stopped: %ld files in %s\n", obj_export_->files_written(),
+              obj_export_->dir().c_str());
+  std::fflush(stdout);
+  obj_export_.reset();
+}
+
+void App::start_recording(const std::filesystem::path& dir) {
+  try {
+    recording_.emplace(dir);
+    capture_error_.clear();
+    std::printf("clothsim: recording PNG frames to %s\n", dir.c_str());
+    std::fflush(stdout);
+  } catch (const Error& e) {
+    recording_.reset();
+    report_capture_error(e.what());
+  }
+}
+
+void App::stop_recording() {
+  const std::filesystem::path dir = recording_->dir();
+  const long frames = recording_->frames();
+  recording_.reset();
+  std::printf("clothsim: recording stopped: %ld frames in %s\n", frames, dir.c_str());
+  std::fflush(stdout);
+  // the video is made in the background; report_video() tells when it is done
+  if (frames > 0) video_.start(ffmpeg_, dir, session_.params().frames_per_sec);
+  report_video();
+}
+
+void App::report_video() {
+  // once per change: started, done, failed, or no ffmpeg
+  video_.poll();
+  if (video_.state() == reported_video_state_) return;
+  reported_video_state_ = video_.state();
+  std::FILE* out = video_.state() == VideoEncoder::State::failed ? stderr : stdout;
+  std::fprintf(out, "clothsim: %s\n", video_.message().c_str());
+  std::fflush(out);
+}
+
+CaptureStatus App::capture_status() const {
+  CaptureStatus c;
+  c.obj_export = obj_export_ ? &*obj_export_ : nullptr;
+  c.recording = recording_ ? &*recording_ : nullptr;
+  c.ffmpeg = ffmpeg_;
+  c.video = &video_;
+  c.error = capture_error_;
+  return c;
+}
+
 void App::draw_frame() {
   int width = 0, height = 0;
   window_.framebuffer_size(width, height);
@@ -184,7 +297,8 @@ void App::draw_frame() {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
-  const PanelRequests requests = show_panel_ ? panel_.draw(session_, appearance_, paused_) : PanelRequests{};
+  const PanelRequests requests =
+      show_panel_ ? panel_.draw(session_, appearance_, paused_, capture_status()) : PanelRequests{};
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
@@ -193,6 +307,8 @@ void App::draw_frame() {
   if (requests.step_one_frame) pending_.push_back(ViewerAction::step_one_frame);
   if (requests.restart) pending_.push_back(ViewerAction::restart);
   if (requests.load) pending_load_ = requests.load;
+  if (requests.toggle_obj_export) pending_.push_back(ViewerAction::toggle_obj_export);
+  if (requests.toggle_recording) pending_.push_back(ViewerAction::toggle_recording);
 }
 
 int App::run() {
@@ -200,9 +316,18 @@ int App::run() {
   // --frames 0 still shows (and can save) one frame, without simulating it
   const long total = scripted ? std::max(*options_.frames, 1L) : -1;
   const bool simulate_any = !scripted || *options_.frames > 0;
-  if (!options_.record_dir.empty()) std::filesystem::create_directories(options_.record_dir);
   int exit_code = 0;
+  if (!options_.record_dir.empty()) {
+    start_recording(options_.record_dir);
+    if (!recording_) return 2;
+  }
+  if (!options_.export_dir.empty()) {
+    start_obj_export(options_.export_dir, options_.export_every, options_.force);
+    if (!obj_export_) return 2;
+  }
   auto last = std::chrono::steady_clock::now();
+  // the first scene before any key: a scripted "0:4" overrides the scene's mode
+  show_new_scene();
 
   for (frame_ = 0; !window_.should_close() && (!scripted || frame_ < total); ++frame_) {
     // input: typed keys and drops, then this frame's scripted presses
@@ -218,15 +343,21 @@ int App::run() {
       load(*pending_load_);
       pending_load_.reset();
     }
-    if (session_.scene_changed) {
-      renderer_->set_scene(session_.model(), session_.colliders(), session_.state());
-      camera_.frame(centroid(session_.state()), cloth_size(session_.model()));
-      session_.scene_changed = false;
-    }
+    if (session_.scene_changed) show_new_scene();
 
     // simulation: steps/frame steps per displayed frame, unless paused (N steps one frame)
     if (simulate_any && (!paused_ || step_requested_)) {
-      if (!session_.advance_frame() && !reported_instability_) {
+      if (session_.advance_frame()) {
+        if (obj_export_) {
+          try {
+            obj_export_->after_frame(session_.model(), session_.state());
+          } catch (const Error& e) {
+            report_capture_error(e.what());
+            stop_obj_export();
+            exit_code = 2;
+          }
+        }
+      } else if (!reported_instability_) {
         const Instability& u = session_.instability();
         std::fprintf(stderr, "clothsim: the simulation became unstable at step %" PRIu64 ": %s (press R)\n",
                      u.step, u.reason.c_str());
@@ -237,11 +368,8 @@ int App::run() {
 
     draw_frame();
     for (; screenshots_requested_ > 0; --screenshots_requested_) save(timestamped_screenshot_path("."), true);
-    if (!options_.record_dir.empty()) {
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%06ld.png", frame_);
-      if (!save(std::filesystem::path(options_.record_dir) / name, false)) exit_code = 2;
-    }
+    if (recording_ && !save(recording_->next(), false)) exit_code = 2;
+    report_video();
     if (scripted && frame_ + 1 == total && !options_.screenshot_path.empty())
       if (!save(options_.screenshot_path, true)) exit_code = 2;
     glfwSwapBuffers(window_.handle());
@@ -250,6 +378,14 @@ int App::run() {
     session_.count_displayed_frame(std::chrono::duration<double>(now - last).count());
     last = now;
   }
+  // what was still being captured ends with the run; a scripted run waits for its video
+  if (obj_export_) stop_obj_export();
+  if (recording_) stop_recording();
+  if (video_.state() == VideoEncoder::State::running) {
+    video_.wait();
+    report_video();
+  }
+  if (video_.state() == VideoEncoder::State::failed) exit_code = 2;
   if (script_.remaining() > 0)
     std::fprintf(stderr, "clothsim: %zu --keys presses were after the last frame and not used\n",
                  script_.remaining());

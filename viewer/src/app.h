@@ -7,7 +7,9 @@
 #include <optional>
 #include <vector>
 
+#include "clothsim/obj_sequence.h"
 #include "clothsim_viewer/appearance.h"
+#include "clothsim_viewer/capture.h"
 #include "clothsim_viewer/camera.h"
 #include "clothsim_viewer/key_script.h"
 #include "clothsim_viewer/sim_session.h"
@@ -42,6 +44,16 @@ class App {
   void print_state() const;
   void draw_frame();
   bool save(const std::filesystem::path& path, bool announce);
+  void show_new_scene();  // buffers, camera framing and the scene's shading
+  void apply_scene_look();
+  // capture (docs/capture.md): each reports to the terminal and the panel
+  void start_obj_export(const std::filesystem::path& dir, long every, bool force);
+  void stop_obj_export();
+  void start_recording(const std::filesystem::path& dir);
+  void stop_recording();
+  void report_video();
+  void report_capture_error(const std::string& message);
+  CaptureStatus capture_status() const;
 
   const ViewerOptions& options_;
   KeyScript script_;
@@ -51,6 +63,13 @@ class App {
   Panel panel_;
   OrbitCamera camera_;
   Appearance appearance_;
+
+  std::optional<ObjSequence> obj_export_;
+  std::optional<PngSequence> recording_;
+  VideoEncoder video_;
+  std::filesystem::path ffmpeg_;  // found on PATH at start; empty when absent
+  VideoEncoder::State reported_video_state_ = VideoEncoder::State::idle;
+  std::string capture_error_;
 
   std::deque<ViewerAction> pending_;  // typed keys, panel buttons, script presses
   std::optional<std::filesystem::path> pending_load_;

@@ -16,7 +16,7 @@ struct NamedAction {
 };
 
 // The first name of each action is the one action_name() gives.
-constexpr std::array<NamedAction, 18> names = {{
+constexpr std::array<NamedAction, 25> names = {{
     {"P", ViewerAction::toggle_pause},
     {"N", ViewerAction::step_one_frame},
     {"R", ViewerAction::restart},
@@ -27,6 +27,13 @@ constexpr std::array<NamedAction, 18> names = {{
     {"1", ViewerAction::mode_wireframe},
     {"2", ViewerAction::mode_normals},
     {"3", ViewerAction::mode_shaded},
+    {"4", ViewerAction::mode_textured},
+    {"5", ViewerAction::mode_bump},
+    {"6", ViewerAction::mode_displacement},
+    {"7", ViewerAction::mode_mirror},
+    {"O", ViewerAction::toggle_shadows},
+    {"E", ViewerAction::toggle_obj_export},
+    {"V", ViewerAction::toggle_recording},
     {"H", ViewerAction::toggle_panel},
     {"PANEL", ViewerAction::toggle_panel},
     {"STRUCTURAL", ViewerAction::toggle_structural},

@@ -38,6 +38,13 @@ std::vector<IndexRange> enabled_ranges(const WireframeIndices& wireframe, const 
   return out;
 }
 
+std::vector<float> build_cloth_uvs(const ClothModel& model) {
+  std::vector<float> out;
+  out.reserve(2 * model.uv.size());
+  for (const Vec2& uv : model.uv) out.insert(out.end(), {float(uv.x()), float(uv.y())});
+  return out;
+}
+
 std::vector<std::uint32_t> build_triangle_indices(const ClothModel& model) {
   std::vector<std::uint32_t> out;
   out.reserve(3 * model.triangles.size());

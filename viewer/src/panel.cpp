@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <system_error>
 
@@ -19,7 +20,7 @@ std::vector<std::filesystem::path> list_scene_files(const std::filesystem::path&
   return out;
 }
 
-PanelRequests Panel::draw(SimSession& session, Appearance& appearance, bool paused) {
+PanelRequests Panel::draw(SimSession& session, Appearance& appearance, bool paused, const CaptureStatus& capture) {
   PanelRequests out;
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(0.85f);
@@ -41,22 +42,59 @@ PanelRequests Panel::draw(SimSession& session, Appearance& appearance, bool paus
 
   draw_parameters(session);
 
-  // appearance
-  ImGui::Separator();
-  ImGui::TextUnformatted("Appearance");
-  int mode = static_cast<int>(appearance.mode);
-  ImGui::RadioButton("Wireframe (1)", &mode, 0);
-  ImGui::SameLine();
-  ImGui::RadioButton("Normals (2)", &mode, 1);
-  ImGui::SameLine();
-  ImGui::RadioButton("Shaded (3)", &mode, 2);
-  appearance.mode = static_cast<ShadingMode>(mode);
-  ImGui::ColorEdit3("Cloth colour", appearance.cloth_color.data());
-
+  draw_appearance(appearance);
+  draw_capture(capture, out);
   draw_stats(session, paused);
   ImGui::PopItemWidth();
   ImGui::End();
   return out;
+}
+
+void Panel::draw_appearance(Appearance& appearance) {
+  ImGui::Separator();
+  ImGui::TextUnformatted("Appearance (docs/shading.md)");
+  // one radio button per mode, labelled with its key (1..7), four on the first row
+  int mode = static_cast<int>(appearance.mode);
+  for (int k = 0; k < shading_mode_count; ++k) {
+    std::string label(shading_mode_name(static_cast<ShadingMode>(k)));
+    label[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(label[0])));
+    label += " (" + std::to_string(k + 1) + ")";
+    if (k % 4 != 0) ImGui::SameLine();
+    ImGui::RadioButton(label.c_str(), &mode, k);
+  }
+  appearance.mode = static_cast<ShadingMode>(mode);
+  ImGui::Checkbox("Shadows (O)", &appearance.shadows);
+  ImGui::SliderFloat("Texture repeat", &appearance.texture_repeat, 0.25f, 8.0f, "%.2f");
+  ImGui::SliderFloat("Bump strength", &appearance.bump_strength, 0.0f, 4.0f, "%.2f");
+  ImGui::SliderFloat("Displacement (m)", &appearance.displacement, 0.0f, 0.05f, "%.3f");
+  ImGui::ColorEdit3("Cloth colour", appearance.cloth_color.data());
+}
+
+void Panel::draw_capture(const CaptureStatus& capture, PanelRequests& out) {
+  ImGui::Separator();
+  ImGui::TextUnformatted("Capture (docs/capture.md)");
+  if (ImGui::Button(capture.obj_export ? "Stop OBJ export (E)" : "Export OBJ (E)")) out.toggle_obj_export = true;
+  if (capture.obj_export) {
+    ImGui::SameLine();
+    ImGui::Text("%ld files in %s", capture.obj_export->files_written(), capture.obj_export->dir().c_str());
+  }
+  if (ImGui::Button(capture.recording ? "Stop recording (V)" : "Record (V)")) out.toggle_recording = true;
+  if (capture.recording) {
+    ImGui::SameLine();
+    ImGui::Text("%ld frames in %s", capture.recording->frames(), capture.recording->dir().c_str());
+  }
+  if (capture.ffmpeg.empty())
+    ImGui::TextDisabled("ffmpeg is not on PATH: recordings stay PNG frames");
+  else
+    ImGui::TextDisabled("a video is made with %s when recording stops", capture.ffmpeg.c_str());
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 420.0f);
+  if (capture.video && capture.video->state() != VideoEncoder::State::idle) {
+    const bool failed = capture.video->state() == VideoEncoder::State::failed;
+    ImGui::TextColored(failed ? ImVec4(1.0f, 0.4f, 0.4f, 1.0f) : ImVec4(0.6f, 0.9f, 0.6f, 1.0f), "%s",
+                       capture.video->message().c_str());
+  }
+  if (!capture.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "%s", capture.error.c_str());
+  ImGui::PopTextWrapPos();
 }
 
 void Panel::draw_scene_picker(const SimSession& session, PanelRequests& out) {

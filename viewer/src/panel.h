@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "clothsim/obj_sequence.h"
 #include "clothsim_viewer/appearance.h"
+#include "clothsim_viewer/capture.h"
 #include "clothsim_viewer/sim_session.h"
 
 namespace clothsim {
@@ -16,6 +18,17 @@ struct PanelRequests {
   bool toggle_pause = false;
   bool step_one_frame = false;
   bool restart = false;
+  bool toggle_obj_export = false;
+  bool toggle_recording = false;
+};
+
+// What the capture section shows (the app owns the exporters).
+struct CaptureStatus {
+  const ObjSequence* obj_export = nullptr;  // null: not exporting
+  const PngSequence* recording = nullptr;   // null: not recording
+  std::filesystem::path ffmpeg;             // empty: not on PATH
+  const VideoEncoder* video = nullptr;
+  std::string error;                        // the last capture failure
 };
 
 class Panel {
@@ -24,7 +37,7 @@ class Panel {
 
   // Builds the panel for this ImGui frame; edits to the parameters go straight
   // into session.params() once they validate.
-  PanelRequests draw(SimSession& session, Appearance& appearance, bool paused);
+  PanelRequests draw(SimSession& session, Appearance& appearance, bool paused, const CaptureStatus& capture);
 
   // Shown in red under the scene picker until cleared (a failed load).
   void set_error(std::string message) { error_ = std::move(message); }
@@ -33,6 +46,8 @@ class Panel {
   void draw_scene_picker(const SimSession& session, PanelRequests& out);
   void draw_parameters(SimSession& session);
   void draw_stats(const SimSession& session, bool paused);
+  void draw_appearance(Appearance& appearance);
+  void draw_capture(const CaptureStatus& capture, PanelRequests& out);
 
   std::filesystem::path scene_dir_;
   std::vector<std::filesystem::path> scenes_;

@@ -29,7 +29,7 @@ void save_screenshot(const std::filesystem::path& path, int width, int height) {
     throw ExportError("cannot write screenshot " + path.string());
 }
 
-std::filesystem::path timestamped_screenshot_path(const std::filesystem::path& dir) {
+std::string timestamped_name(const std::string& prefix) {
   const auto now = std::chrono::system_clock::now();
   const std::time_t t = std::chrono::system_clock::to_time_t(now);
   const long ms = static_cast<long>(
@@ -39,7 +39,12 @@ std::filesystem::path timestamped_screenshot_path(const std::filesystem::path& d
   char stamp[64];
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
   char base[96];
-  std::snprintf(base, sizeof base, "clothsim-%s-%03ld", stamp, ms);
+  std::snprintf(base, sizeof base, "%s-%s-%03ld", prefix.c_str(), stamp, ms);
+  return base;
+}
+
+std::filesystem::path timestamped_screenshot_path(const std::filesystem::path& dir) {
+  const std::string base = timestamped_name("clothsim");
   std::filesystem::path path = dir / (std::string(base) + ".png");
   for (int k = 2; std::filesystem::exists(path); ++k) path = dir / (std::string(base) + "-" + std::to_string(k) + ".png");
   return path;

@@ -62,6 +62,7 @@ ShaderProgram::ShaderProgram(const std::filesystem::path& dir, const std::string
   // every mesh uses the same interleaved layout (mesh_buffers.h)
   glBindAttribLocation(program_, 0, "in_position");
   glBindAttribLocation(program_, 1, "in_normal");
+  glBindAttribLocation(program_, 2, "in_uv");  // the cloth's uv buffer (GpuMesh::set_uvs)
   glLinkProgram(program_);
   glDeleteShader(vert);
   glDeleteShader(frag);
@@ -90,5 +91,6 @@ GLint ShaderProgram::location(const char* name) {
 void ShaderProgram::set(const char* name, const float* m) { glUniformMatrix4fv(location(name), 1, GL_FALSE, m); }
 void ShaderProgram::set_vec3(const char* name, float x, float y, float z) { glUniform3f(location(name), x, y, z); }
 void ShaderProgram::set_float(const char* name, float v) { glUniform1f(location(name), v); }
+void ShaderProgram::set_int(const char* name, int v) { glUniform1i(location(name), v); }
 
 }  // namespace clothsim

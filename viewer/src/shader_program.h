@@ -22,6 +22,7 @@ class ShaderProgram {
   void set(const char* name, const float* mat4_column_major);
   void set_vec3(const char* name, float x, float y, float z);
   void set_float(const char* name, float v);
+  void set_int(const char* name, int v);  // ints, bools and sampler units
   GLuint id() const { return program_; }
 
  private:

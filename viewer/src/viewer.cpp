@@ -15,6 +15,7 @@ int run_viewer(const ViewerOptions& options) {
   if (options.frames && *options.frames < 0) throw Error("--frames must be >= 0");
   if (!options.screenshot_path.empty() && !options.frames)
     throw Error("--screenshot needs --frames N (the frame after which it is saved); press S in the window instead");
+  if (options.export_every < 1) throw Error("--every must be >= 1");
   std::vector<ScriptedKey> script = parse_key_script(options.keys);
 
   // the scene first: its errors do not need a display

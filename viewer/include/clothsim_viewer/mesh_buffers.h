@@ -33,6 +33,10 @@ WireframeIndices build_wireframe_indices(const ClothModel& model);
 // The ranges of the spring types `params` enables, in type order.
 std::vector<IndexRange> enabled_ranges(const WireframeIndices& wireframe, const SimParams& params);
 
+// The cloth's texture coordinates, u v per mass (ClothModel::uv as floats): a
+// separate, static buffer, as only the cloth is textured.
+std::vector<float> build_cloth_uvs(const ClothModel& model);
+
 // GL_TRIANGLES indices of the cloth surface.
 std::vector<std::uint32_t> build_triangle_indices(const ClothModel& model);
 

@@ -44,6 +44,7 @@ class SimSession {
   const ClothModel& model() const { return model_; }
   const ClothState& state() const { return state_; }
   const Colliders& colliders() const { return scene_.colliders; }
+  const ShadingSpec& shading() const { return scene_.shading; }
   SimParams& params() { return scene_.params; }
   const SimParams& params() const { return scene_.params; }
   const std::filesystem::path& scene_path() const { return path_; }

@@ -10,12 +10,15 @@ namespace clothsim {
 
 struct ViewerOptions {
   std::filesystem::path scene_path;  // scene opened first
-  std::filesystem::path data_dir;    // holds scene/ (the picker) and shaders/
+  std::filesystem::path data_dir;    // holds scene/ (the picker), shaders/ and textures/
   std::optional<long> frames;        // run this many frames, then exit 0
   std::optional<std::uint64_t> seed; // overrides the scene's seed
   std::string screenshot_path;       // PNG saved after the last frame (needs frames)
   std::string keys;                  // scripted key presses "FRAME:KEY,..." (key_script.h)
-  std::string record_dir;            // every frame saved as PNG into this directory
+  std::string record_dir;            // every frame saved as PNG into this directory (a video at the end with ffmpeg)
+  std::string export_dir;            // OBJ sequence export from the start (obj_sequence.h)
+  long export_every = 1;             // every K-th simulated frame
+  bool force = false;                // export into a non-empty directory
   int threads = 0;                   // stepper threads; 0 = all cores
 };
 

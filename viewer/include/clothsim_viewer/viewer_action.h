@@ -22,6 +22,13 @@ enum class ViewerAction : std::uint8_t {
   toggle_bending,         // script only: BENDING
   toggle_self_collision,  // script only: SELFCOLLISION
   print_state,            // script only: STATE prints one line about the cloth to stdout
+  mode_textured,          // 4
+  mode_bump,              // 5
+  mode_displacement,      // 6
+  mode_mirror,            // 7
+  toggle_shadows,         // O: the shadow map on or off
+  toggle_obj_export,      // E: start or stop the OBJ sequence export
+  toggle_recording,       // V: start or stop recording PNG frames (and a video when ffmpeg is there)
 };
 
 // The script name of an action ("P", "ESC", "STRUCTURAL", ...).
