@@ -41,6 +41,18 @@ TEST(MeshBuffers, ClothVerticesHoldPositionsAndUnitNormals) {
   EXPECT_LT(std::abs(v[6 * floats_per_vertex + 4]), 0.999f);
 }
 
+TEST(MeshBuffers, ClothUvsSpanTheUnitSquareInGridOrder) {
+  const ClothModel m = small_cloth();
+  const std::vector<float> uv = build_cloth_uvs(m);
+  ASSERT_EQ(uv.size(), 2u * m.particle_count);
+  // mass (x, y) of the 5 x 4 grid has uv (x / 4, y / 3), as the OBJ export's vt
+  EXPECT_FLOAT_EQ(uv[0], 0.0f);
+  EXPECT_FLOAT_EQ(uv[1], 0.0f);
+  EXPECT_FLOAT_EQ(uv[2 * 4], 1.0f);
+  EXPECT_FLOAT_EQ(uv[2 * m.index(2, 3)], 0.5f);
+  EXPECT_FLOAT_EQ(uv[2 * m.index(2, 3) + 1], 1.0f);
+}
+
 TEST(MeshBuffers, FillingAgainReusesTheBuffers) {
   const ClothModel m = small_cloth();
   const ClothState s = m.initial_state();

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <regex>
@@ -42,7 +43,8 @@ std::string read_file(const fs::path& p) {
 std::string scene(const std::string& name) { return std::string(CLOTHSIM_SCENE_DIR) + "/" + name + ".json"; }
 
 // Runs clothsim with `args` in a fresh directory named after the test.
-ViewerRun run_clothsim(const std::string& args, bool with_display = true) {
+// `env` (e.g. "PATH=/stubs") is set for clothsim only, not for xvfb-run.
+ViewerRun run_clothsim(const std::string& args, bool with_display = true, const std::string& env = "") {
   const auto* info = testing::UnitTest::GetInstance()->current_test_info();
   std::string name = std::string(info->test_suite_name()) + "." + info->name();
   for (char& c : name)
@@ -58,6 +60,7 @@ ViewerRun run_clothsim(const std::string& args, bool with_display = true) {
     cmd += "env -u DISPLAY -u WAYLAND_DISPLAY ";
   }
   // one stepper thread: OpenMP's spinning threads and llvmpipe's would share the same cores
+  if (!env.empty()) cmd += "env " + env + " ";
   cmd += "'" + std::string(CLOTHSIM_BINARY) + "' --threads 1 " + args + " > stdout.txt 2> stderr.txt";
   const int status = std::system(cmd.c_str());
   r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -218,6 +221,260 @@ TEST(ViewerWindow, EscQuitsWithExitCode0) {
   EXPECT_EQ(r.rc, 0) << describe(r);
   ASSERT_EQ(r.states.size(), 1u) << "frames ran after ESC\n" << describe(r);
   EXPECT_NE(r.err.find("after the last frame"), std::string::npos) << describe(r);
+}
+
+// --- the shading modes (docs/shading.md) ----------------------------------------------
+
+// Pixels in the albedo's yellow (red and green well above blue) and navy (blue well above both).
+double fraction_yellow(const PngImage& img) {
+  long n = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const auto c = img.at(x, y);
+      n += c[0] > c[2] + 60 && c[1] > c[2] + 40;
+    }
+  return double(n) / (double(img.width) * img.height);
+}
+double fraction_navy(const PngImage& img) { return fraction_dominated_by(img, 2, 40); }
+
+// quilt.json paused at frame 10 (the cloth held still), then one screenshot per
+// group of keys, a frame each (S saves the frame it is pressed in, after drawing it).
+ViewerRun quilt_shots(const std::vector<std::string>& groups) {
+  std::string keys = "0:H,10:P";
+  long frame = 11;
+  for (const std::string& group : groups) {
+    std::istringstream items(group);
+    for (std::string key; std::getline(items, key, ',');) keys += "," + std::to_string(frame) + ":" + key;
+    keys += "," + std::to_string(frame++) + ":S";
+  }
+  return run_clothsim("-f '" + scene("quilt") + "' --frames " + std::to_string(frame) + " --keys '" + keys + "'");
+}
+
+TEST(ShadingModes, TexturedShowsTheFabricChecksAndShadedDoesNot) {
+  REQUIRE_XVFB();
+  const ViewerRun r = quilt_shots({"3", "4"});
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  ASSERT_EQ(r.screenshots.size(), 2u) << describe(r);
+  const PngImage shaded = PngImage::load(r.screenshots[0]), textured = PngImage::load(r.screenshots[1]);
+  EXPECT_GT(fraction_yellow(textured), 0.03) << "no yellow checks";
+  EXPECT_GT(fraction_navy(textured), 0.03) << "no navy checks";
+  // the terracotta cloth has neither
+  EXPECT_LT(fraction_yellow(shaded), 0.002);
+  EXPECT_LT(fraction_navy(shaded), 0.002);
+}
+
+TEST(ShadingModes, BumpAndDisplacementChangeTheTexturedImage) {
+  REQUIRE_XVFB();
+  const ViewerRun r = quilt_shots({"4", "5", "6"});
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  ASSERT_EQ(r.screenshots.size(), 3u) << describe(r);
+  const PngImage textured = PngImage::load(r.screenshots[0]), bump = PngImage::load(r.screenshots[1]),
+                 displaced = PngImage::load(r.screenshots[2]);
+  // bump tilts the shading inside the cloth; the checks stay
+  EXPECT_GT(fraction_different(textured, bump, 12), 0.03);
+  EXPECT_GT(fraction_yellow(bump), 0.015);
+  EXPECT_GT(fraction_navy(bump), 0.015);
+  // displacement also moves the surface: the silhouette changes
+  EXPECT_GT(fraction_different(bump, displaced, 12), 0.01);
+}
+
+TEST(ShadingModes, MirrorReflectsTheSkyAndShowsItBehind) {
+  REQUIRE_XVFB();
+  const ViewerRun r = quilt_shots({"3", "7"});
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  ASSERT_EQ(r.screenshots.size(), 2u) << describe(r);
+  const PngImage shaded = PngImage::load(r.screenshots[0]), mirror = PngImage::load(r.screenshots[1]);
+  const auto bg = shaded.dominant_color();
+  // the plain background (a good part of the shaded view) is replaced by the sky cube map
+  EXPECT_LT(1.0 - fraction_unlike(mirror, bg, 6), 0.01);
+  EXPECT_GT(fraction_different(shaded, mirror, 20), 0.3);
+  // the mirror cloth is no longer terracotta
+  EXPECT_LT(fraction_dominated_by(mirror, 0, 60), 0.5 * fraction_dominated_by(shaded, 0, 60));
+}
+
+TEST(ShadingModes, ShadowDarkensTheFloorUnderTheClothOnly) {
+  REQUIRE_XVFB();
+  const ViewerRun r = quilt_shots({"4", "O"});
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  ASSERT_EQ(r.screenshots.size(), 2u) << describe(r);
+  const PngImage on = PngImage::load(r.screenshots[0]), off = PngImage::load(r.screenshots[1]);
+  long darker = 0, brighter = 0;
+  for (int y = 0; y < on.height; ++y)
+    for (int x = 0; x < on.width; ++x) {
+      const auto a = on.at(x, y), b = off.at(x, y);
+      const int d = (a[0] + a[1] + a[2]) - (b[0] + b[1] + b[2]);
+      darker += d < -60;
+      brighter += d > 60;
+    }
+  const double pixels = double(on.width) * on.height;
+  // the floor below the cloth (the middle of the view) is in shadow; nothing gets lighter
+  EXPECT_GT(darker / pixels, 0.05);
+  EXPECT_LT(brighter / pixels, 0.001);
+  const auto under_on = on.at(on.width / 2, on.height * 5 / 8), under_off = off.at(on.width / 2, on.height * 5 / 8);
+  EXPECT_LT(under_on[0] + under_on[1] + under_on[2], (under_off[0] + under_off[1] + under_off[2]) / 2);
+  // the floor far from the cloth (the bottom corners) is lit the same either way
+  for (int x : {5, on.width - 6}) {
+    const auto a = on.at(x, on.height - 6), b = off.at(x, on.height - 6);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(a[k], b[k], 2) << "x " << x;
+  }
+}
+
+TEST(ShadingModes, TheSceneKeyPicksTheModeAndKeysOverrideIt) {
+  REQUIRE_XVFB();
+  // quilt.json says "bump": with no key it looks like pressing 5, not like 3
+  const ViewerRun r = quilt_shots({"", "5", "3"});
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  ASSERT_EQ(r.screenshots.size(), 3u) << describe(r);
+  const PngImage scene_look = PngImage::load(r.screenshots[0]), bump = PngImage::load(r.screenshots[1]),
+                 shaded = PngImage::load(r.screenshots[2]);
+  EXPECT_EQ(fraction_different(scene_look, bump, 0), 0.0);
+  EXPECT_GT(fraction_different(scene_look, shaded, 20), 0.03);
+}
+
+TEST(ShadingModes, AnUnreadableTextureIsNamedAndTheShippedFabricShown) {
+  REQUIRE_XVFB();
+  const fs::path dir = fs::path(CLOTHSIM_TEST_OUT_DIR) / "bad_texture_scene";
+  fs::create_directories(dir);
+  std::ofstream(dir / "broken.png") << "this is not a PNG";
+  std::ofstream(dir / "scene.json") << R"({"cloth": {"width": 1, "height": 1, "num_width_points": 20,
+      "num_height_points": 20, "pinned": [[0, 0], [19, 0], [0, 19], [19, 19]]},
+      "shading": {"mode": "textured", "texture": "broken.png"}})";
+  const ViewerRun r = run_clothsim("-f '" + (dir / "scene.json").string() + "' --frames 3 --screenshot shot.png --keys '0:H'");
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  EXPECT_NE(r.err.find("cannot read texture " + (dir / "broken.png").string()), std::string::npos) << describe(r);
+  EXPECT_NE(r.err.find("showing the shipped fabric"), std::string::npos) << describe(r);
+  const PngImage img = PngImage::load(r.dir / "shot.png");
+  EXPECT_GT(fraction_yellow(img), 0.01);
+  EXPECT_GT(fraction_navy(img), 0.01);
+}
+
+TEST(ShadingModes, AMissingTextureFileIsASceneError) {
+  const fs::path dir = fs::path(CLOTHSIM_TEST_OUT_DIR) / "missing_texture_scene";
+  fs::create_directories(dir);
+  std::ofstream(dir / "scene.json") << R"({"cloth": {"width": 1, "height": 1, "num_width_points": 4,
+      "num_height_points": 4}, "shading": {"texture": "nowhere.png"}})";
+  const ViewerRun r = run_clothsim("-f '" + (dir / "scene.json").string() + "' --frames 1", false);
+  EXPECT_EQ(r.rc, 2) << describe(r);
+  EXPECT_NE(r.err.find("scene.json: shading.texture: cannot find the texture file " + (dir / "nowhere.png").string()),
+            std::string::npos)
+      << describe(r);
+}
+
+// --- capture (docs/capture.md) ---------------------------------------------------------
+
+// A directory holding an `ffmpeg` shell script with `body` (PATH is only this
+// directory when clothsim runs, so the script uses shell built-ins only).
+fs::path stub_ffmpeg(const std::string& name, const std::string& body) {
+  const fs::path dir = fs::path(CLOTHSIM_TEST_OUT_DIR) / ("stub_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "ffmpeg") << "#!/bin/sh\n" << body;
+  fs::permissions(dir / "ffmpeg", fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec);
+  return dir;
+}
+
+std::vector<std::string> lines_of(const fs::path& p) {
+  std::vector<std::string> out;
+  std::ifstream in(p);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+TEST(ViewerCapture, RecordEndsWithAVideoWhenFfmpegIsOnPath) {
+  REQUIRE_XVFB();
+  // the stub writes its arguments and the frames it found, then the output file (its last argument)
+  const fs::path stub = stub_ffmpeg("ok", R"(for a in "$@"; do printf '%s\n' "$a"; done > "${0%/*}/args.txt"
+for f in rec/frame_*.png; do printf '%s\n' "$f"; done > "${0%/*}/frames.txt"
+for a in "$@"; do out="$a"; done
+printf 'video' > "$out"
+)");
+  const ViewerRun r = run_clothsim("-f '" + scene("plane") + "' --frames 3 --record rec", true, "PATH='" + stub.string() + "'");
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  const std::vector<std::string> expected = {"-y", "-loglevel", "error", "-framerate", "90", "-start_number", "0",
+                                             "-i", "rec/frame_%06d.png", "-vf", "scale=trunc(iw/2)*2:trunc(ih/2)*2",
+                                             "-pix_fmt", "yuv420p", "rec/video.mp4"};
+  EXPECT_EQ(lines_of(stub / "args.txt"), expected);
+  // ffmpeg ran after the last frame was written
+  EXPECT_EQ(lines_of(stub / "frames.txt"),
+            (std::vector<std::string>{"rec/frame_000000.png", "rec/frame_000001.png", "rec/frame_000002.png"}));
+  EXPECT_TRUE(fs::exists(r.dir / "rec" / "video.mp4"));
+  EXPECT_NE(r.out.find("clothsim: recording stopped: 3 frames in rec"), std::string::npos) << describe(r);
+  EXPECT_NE(r.out.find("clothsim: video saved to rec/video.mp4"), std::string::npos) << describe(r);
+}
+
+TEST(ViewerCapture, WithoutFfmpegTheFramesStayPngAndTheViewerSaysSo) {
+  REQUIRE_XVFB();
+  const ViewerRun r = run_clothsim("-f '" + scene("plane") + "' --frames 2 --record rec", true, "PATH=/nonexistent");
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  EXPECT_TRUE(fs::exists(r.dir / "rec" / "frame_000001.png"));
+  EXPECT_FALSE(fs::exists(r.dir / "rec" / "video.mp4"));
+  EXPECT_NE(r.out.find("clothsim: ffmpeg is not on PATH: no video; the frames stay as PNG in rec"), std::string::npos)
+      << describe(r);
+}
+
+TEST(ViewerCapture, AFailingFfmpegIsReportedWithItsLog) {
+  REQUIRE_XVFB();
+  const fs::path stub = stub_ffmpeg("fail", "echo 'Unknown encoder' >&2\nexit 1\n");
+  const ViewerRun r = run_clothsim("-f '" + scene("plane") + "' --frames 2 --record rec", true, "PATH='" + stub.string() + "'");
+  EXPECT_EQ(r.rc, 2) << describe(r);
+  EXPECT_NE(r.err.find("clothsim: ffmpeg failed (exit code 1, no video written); see rec/ffmpeg.log"), std::string::npos)
+      << describe(r);
+  EXPECT_EQ(lines_of(r.dir / "rec" / "ffmpeg.log"), std::vector<std::string>{"Unknown encoder"});
+}
+
+TEST(ViewerCapture, TheRecordKeyStartsAndStopsARecording) {
+  REQUIRE_XVFB();
+  const fs::path stub = stub_ffmpeg("key", "for a in \"$@\"; do out=\"$a\"; done\nprintf 'video' > \"$out\"\n");
+  const ViewerRun r =
+      run_clothsim("-f '" + scene("plane") + "' --frames 6 --keys '0:H,1:V,4:V'", true, "PATH='" + stub.string() + "'");
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  std::vector<fs::path> dirs;
+  for (const auto& e : fs::directory_iterator(r.dir))
+    if (e.path().filename().string().rfind("clothsim-rec-", 0) == 0) dirs.push_back(e.path());
+  ASSERT_EQ(dirs.size(), 1u) << describe(r);
+  // frames 1, 2 and 3 were shown while recording
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dirs[0])) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"ffmpeg.log", "frame_000000.png", "frame_000001.png",
+                                             "frame_000002.png", "video.mp4"}));
+  EXPECT_NE(r.out.find("video saved to"), std::string::npos) << describe(r);
+}
+
+TEST(ViewerCapture, ViewerObjExportMatchesTheHeadlessOne) {
+  REQUIRE_XVFB();
+  const ViewerRun r = run_clothsim("-f '" + scene("pinned2") + "' --frames 5 --export-obj obj --every 2");
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  EXPECT_NE(r.out.find("clothsim: OBJ export stopped: 3 files in obj"), std::string::npos) << describe(r);
+  const std::string headless = "cd '" + r.dir.string() + "' && '" + CLOTHSIM_BINARY + "' --headless --threads 1 -f '" +
+                               scene("pinned2") + "' --frames 5 --export-obj headless --every 2 > /dev/null 2>&1";
+  ASSERT_EQ(std::system(headless.c_str()), 0);
+  for (const char* f : {"frame_000000.obj", "frame_000002.obj", "frame_000004.obj"}) {
+    ASSERT_TRUE(fs::exists(r.dir / "obj" / f)) << f;
+    EXPECT_EQ(read_file(r.dir / "obj" / f), read_file(r.dir / "headless" / f)) << f;
+  }
+  EXPECT_FALSE(fs::exists(r.dir / "obj" / "frame_000001.obj"));
+  EXPECT_FALSE(fs::exists(r.dir / "obj" / "frame_000006.obj"));
+}
+
+TEST(ViewerCapture, TheExportKeyStartsAndStopsAnObjSequence) {
+  REQUIRE_XVFB();
+  // E at frame 1 writes the state then, frames 1 and 2 are simulated, E at frame 3 stops
+  const ViewerRun r = run_clothsim("-f '" + scene("pinned2") + "' --frames 5 --keys '0:H,1:E,3:E'");
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  EXPECT_NE(r.out.find("OBJ export stopped: 3 files in clothsim-obj-"), std::string::npos) << describe(r);
+}
+
+TEST(ViewerCapture, ExportIntoANonEmptyDirectoryNeedsForce) {
+  REQUIRE_XVFB();
+  const ViewerRun first = run_clothsim("-f '" + scene("pinned2") + "' --frames 1 --export-obj '" +
+                                       (fs::path(CLOTHSIM_TEST_OUT_DIR) / "export_twice").string() + "' --force");
+  ASSERT_EQ(first.rc, 0) << describe(first);
+  const ViewerRun r = run_clothsim("-f '" + scene("pinned2") + "' --frames 1 --export-obj '" +
+                                   (fs::path(CLOTHSIM_TEST_OUT_DIR) / "export_twice").string() + "'");
+  EXPECT_EQ(r.rc, 2) << describe(r);
+  EXPECT_NE(r.err.find("export_twice"), std::string::npos) << describe(r);
+  EXPECT_NE(r.err.find("--force"), std::string::npos) << describe(r);
 }
 
 // --- errors that need no display ---------------------------------------------------------
