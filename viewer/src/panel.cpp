@@ -64,9 +64,14 @@ void Panel::draw_appearance(Appearance& appearance) {
   }
   appearance.mode = static_cast<ShadingMode>(mode);
   ImGui::Checkbox("Shadows (O)", &appearance.shadows);
-  ImGui::SliderFloat("Texture repeat", &appearance.texture_repeat, 0.25f, 8.0f, "%.2f");
-  ImGui::SliderFloat("Bump strength", &appearance.bump_strength, 0.0f, 4.0f, "%.2f");
-  ImGui::SliderFloat("Displacement (m)", &appearance.displacement, 0.0f, 0.05f, "%.3f");
+  // only the sliders the chosen mode uses, so the panel stays short
+  const bool textured = appearance.mode == ShadingMode::textured || appearance.mode == ShadingMode::bump ||
+                        appearance.mode == ShadingMode::displacement;
+  const bool bumped = appearance.mode == ShadingMode::bump || appearance.mode == ShadingMode::displacement;
+  if (textured) ImGui::SliderFloat("Texture repeat", &appearance.texture_repeat, 0.25f, 8.0f, "%.2f");
+  if (bumped) ImGui::SliderFloat("Bump strength", &appearance.bump_strength, 0.0f, 4.0f, "%.2f");
+  if (appearance.mode == ShadingMode::displacement)
+    ImGui::SliderFloat("Displacement (m)", &appearance.displacement, 0.0f, 0.05f, "%.3f");
   ImGui::ColorEdit3("Cloth colour", appearance.cloth_color.data());
 }
 
@@ -74,15 +79,12 @@ void Panel::draw_capture(const CaptureStatus& capture, PanelRequests& out) {
   ImGui::Separator();
   ImGui::TextUnformatted("Capture (docs/capture.md)");
   if (ImGui::Button(capture.obj_export ? "Stop OBJ export (E)" : "Export OBJ (E)")) out.toggle_obj_export = true;
-  if (capture.obj_export) {
-    ImGui::SameLine();
-    ImGui::Text("%ld files in %s", capture.obj_export->files_written(), capture.obj_export->dir().c_str());
-  }
+  ImGui::SameLine();
   if (ImGui::Button(capture.recording ? "Stop recording (V)" : "Record (V)")) out.toggle_recording = true;
-  if (capture.recording) {
-    ImGui::SameLine();
-    ImGui::Text("%ld frames in %s", capture.recording->frames(), capture.recording->dir().c_str());
-  }
+  if (capture.obj_export)
+    ImGui::Text("OBJ: %ld files in %s", capture.obj_export->files_written(), capture.obj_export->dir().c_str());
+  if (capture.recording)
+    ImGui::Text("PNG: %ld frames in %s", capture.recording->frames(), capture.recording->dir().c_str());
   if (capture.ffmpeg.empty())
     ImGui::TextDisabled("ffmpeg is not on PATH: recordings stay PNG frames");
   else
