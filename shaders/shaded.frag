@@ -2,7 +2,6 @@
 in vec3 v_position;
 in vec3 v_normal;
 in vec2 v_uv;
-in vec4 v_shadow_coord;
 
 uniform vec3 u_color;           // diffuse colour (modes 0 and 4; the texture's otherwise)
 uniform vec3 u_light_position;  // world space
@@ -11,7 +10,10 @@ uniform float u_shininess;      // Blinn-Phong exponent
 uniform int u_mode;             // 0 plain, 1 textured, 2 bump, 3 displacement, 4 mirror
 uniform float u_bump_strength;
 uniform bool u_shadows;
+uniform mat4 u_light_matrix;    // world to shadow-map texture space
+uniform vec3 u_light_direction; // unit, from the scene towards the light (the shadow map's view)
 uniform float u_shadow_texel;   // 1 / shadow-map size
+uniform float u_shadow_texel_world; // m, one shadow-map texel on the ground
 uniform sampler2D u_albedo;
 uniform sampler2D u_height;
 uniform samplerCube u_environment;
@@ -39,10 +41,18 @@ vec3 bumped(vec3 n) {
 
 // Fraction of the light reaching this point: 16 taps on a Poisson disk, each a
 // hardware-filtered depth comparison, soften the edge over about 16 texels (3.5 cm
-// for a 1 m cloth).
-float light_reaching() {
+// for a 1 m cloth). A kernel that wide would let a tilted surface shadow itself,
+// so the lookup starts off the surface, along its normal on the light's side,
+// by as much as the kernel climbs across it ("normal offset").
+float light_reaching(vec3 geometric_normal) {
   if (!u_shadows) return 1.0;
-  vec3 p = v_shadow_coord.xyz / v_shadow_coord.w;
+  const float kernel = 8.0;  // texels
+  vec3 n = dot(geometric_normal, u_light_direction) < 0.0 ? -geometric_normal : geometric_normal;
+  float cos_t = clamp(dot(n, u_light_direction), 0.0, 1.0);
+  float sin_t = sqrt(1.0 - cos_t * cos_t);
+  vec3 offset = n * (u_shadow_texel_world * (1.0 + kernel * sin_t));
+  vec4 coord = u_light_matrix * vec4(v_position + offset, 1.0);
+  vec3 p = coord.xyz / coord.w;
   if (p.z >= 1.0) return 1.0;
   const vec2 disk[16] = vec2[](
       vec2(-0.942, -0.399), vec2(0.946, -0.769), vec2(-0.094, -0.929), vec2(0.345, 0.294),
@@ -51,12 +61,13 @@ float light_reaching() {
       vec2(-0.242, 0.997), vec2(-0.814, 0.914), vec2(0.200, 0.786), vec2(0.144, -0.141));
   float lit = 0.0;
   for (int k = 0; k < 16; ++k)
-    lit += texture(u_shadow_map, vec3(p.xy + disk[k] * 8.0 * u_shadow_texel, p.z - 0.0004));
+    lit += texture(u_shadow_map, vec3(p.xy + disk[k] * kernel * u_shadow_texel, p.z - 0.0004));
   return lit / 16.0;
 }
 
 void main() {
   vec3 n = normalize(v_normal);
+  vec3 geometric_normal = n;  // before bumping: what the shadow map saw
   vec3 v = normalize(u_eye_position - v_position);
   // both sides lit: shade the side that faces the eye
   if (dot(n, v) < 0.0) n = -n;
@@ -67,7 +78,7 @@ void main() {
   vec3 h = normalize(l + v);  // Blinn's half vector
   float diffuse = max(dot(n, l), 0.0);
   float specular = diffuse > 0.0 ? pow(max(dot(n, h), 0.0), u_shininess) : 0.0;
-  float light = light_reaching();
+  float light = light_reaching(geometric_normal);
   vec3 color = 0.18 * albedo + light * (0.82 * diffuse * albedo + 0.25 * specular * vec3(1.0));
   if (u_mode == 4) {
     // mirror: the environment along the reflected ray, more of it at grazing angles (Schlick)

@@ -8,7 +8,6 @@ in vec2 in_uv;  // the cloth's; (0, 0) on the colliders, which have no uv buffer
 uniform mat4 u_model;
 uniform mat4 u_view;
 uniform mat4 u_projection;
-uniform mat4 u_light_matrix;     // world to shadow-map texture space
 uniform int u_mode;              // 0 plain, 1 textured, 2 bump, 3 displacement, 4 mirror
 uniform float u_texture_repeat;  // tiles across the cloth
 uniform float u_displacement;    // m at height 1
@@ -17,7 +16,6 @@ uniform sampler2D u_height;
 out vec3 v_position;     // world space
 out vec3 v_normal;       // world space
 out vec2 v_uv;           // texture coordinates, repeat applied
-out vec4 v_shadow_coord; // shadow-map texture space
 
 void main() {
   vec4 world = u_model * vec4(in_position, 1.0);
@@ -28,6 +26,5 @@ void main() {
     world.xyz += normalize(v_normal) * (textureLod(u_height, v_uv, 0.0).r * u_displacement);
   }
   v_position = world.xyz;
-  v_shadow_coord = u_light_matrix * world;
   gl_Position = u_projection * u_view * world;
 }

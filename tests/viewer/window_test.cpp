@@ -360,6 +360,28 @@ TEST(ShadingModes, AMissingTextureFileIsASceneError) {
       << describe(r);
 }
 
+TEST(ShadingModes, AMissingShippedTextureIsAnErrorNamingIt) {
+  REQUIRE_XVFB();
+  // a copy of the binary whose data directory has scene/ and shaders/ but no textures/
+  const fs::path install = fs::path(CLOTHSIM_TEST_OUT_DIR) / "install_without_textures";
+  fs::remove_all(install);
+  fs::create_directories(install);
+  const fs::path build = fs::path(CLOTHSIM_BINARY).parent_path();
+  fs::copy(CLOTHSIM_BINARY, install / "clothsim");
+  fs::copy(build / "scene", install / "scene", fs::copy_options::recursive);
+  fs::copy(build / "shaders", install / "shaders", fs::copy_options::recursive);
+  const std::string cmd = "LIBGL_ALWAYS_SOFTWARE=1 '" + std::string(CLOTHSIM_XVFB_RUN) +
+                          "' -a -s '-screen 0 1280x1024x24' '" + (install / "clothsim").string() +
+                          "' --threads 1 --frames 1 > /dev/null 2> '" + (install / "stderr.txt").string() + "'";
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 2);
+  const std::string err = read_file(install / "stderr.txt");
+  EXPECT_NE(err.find("clothsim: cannot read texture " + (install / "textures" / "fabric_albedo.png").string()),
+            std::string::npos)
+      << err;
+  fs::remove_all(install);
+}
+
 // --- capture (docs/capture.md) ---------------------------------------------------------
 
 // A directory holding an `ffmpeg` shell script with `body` (PATH is only this

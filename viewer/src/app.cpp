@@ -368,7 +368,10 @@ int App::run() {
 
     draw_frame();
     for (; screenshots_requested_ > 0; --screenshots_requested_) save(timestamped_screenshot_path("."), true);
-    if (recording_ && !save(recording_->next(), false)) exit_code = 2;
+    if (recording_ && !save(recording_->next(), false)) {
+      stop_recording();  // save() said why; one message, not one a frame
+      exit_code = 2;
+    }
     report_video();
     if (scripted && frame_ + 1 == total && !options_.screenshot_path.empty())
       if (!save(options_.screenshot_path, true)) exit_code = 2;
@@ -385,7 +388,7 @@ int App::run() {
     video_.wait();
     report_video();
   }
-  if (video_.state() == VideoEncoder::State::failed) exit_code = 2;
+  if (scripted && video_.state() == VideoEncoder::State::failed) exit_code = 2;
   if (script_.remaining() > 0)
     std::fprintf(stderr, "clothsim: %zu --keys presses were after the last frame and not used\n",
                  script_.remaining());

@@ -204,7 +204,9 @@ void Renderer::set_scene(const ClothModel& model, const Colliders& colliders, co
   for (const MeshCollider& m : colliders.meshes)
     for (const MeshTriangle& t : m.triangles)
       for (const Vec3* p : {&t.a, &t.b, &t.c}) radius = std::max(radius, (*p - centre).norm());
-  light_view_projection_ = light_view_projection(light_position_, centre, 1.05 * radius);
+  shadow_radius_ = 1.05 * radius;
+  shadow_centre_ = centre;
+  light_view_projection_ = light_view_projection(light_position_, centre, shadow_radius_);
 }
 
 void Renderer::update_cloth(const ClothModel& model, const ClothState& state) {
@@ -309,6 +311,9 @@ void Renderer::draw_lit(const OrbitCamera& camera, const Appearance& appearance,
   shadow_map_.bind(shadow_unit);
   p.set("u_light_matrix", to_floats(clip_to_texture() * light_view_projection_).data());
   p.set_int("u_shadows", appearance.shadows ? 1 : 0);
+  const Vec3 to_light = (light_position_ - shadow_centre_).normalized();
+  p.set_vec3("u_light_direction", float(to_light.x()), float(to_light.y()), float(to_light.z()));
+  p.set_float("u_shadow_texel_world", float(2.0 * shadow_radius_ / ShadowMap::size));
   p.set_float("u_texture_repeat", appearance.texture_repeat);
   p.set_float("u_bump_strength", appearance.bump_strength);
   p.set_float("u_displacement", appearance.displacement);

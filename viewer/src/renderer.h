@@ -86,6 +86,8 @@ class Renderer {
   std::vector<float> vertex_scratch_;
   Vec3 light_position_{0, 3, 2};
   Mat4 light_view_projection_ = Mat4::Identity();  // world to the shadow map's clip space
+  Vec3 shadow_centre_{0, 0, 0};                     // the sphere the shadow map covers
+  double shadow_radius_ = 1.0;
 };
 
 }  // namespace clothsim
