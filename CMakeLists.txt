@@ -53,7 +53,7 @@ add_custom_target(clothsim_data ALL DEPENDS ${CLOTHSIM_DATA_STAMP})
 
 add_subdirectory(core)
 if(CLOTHSIM_BUILD_VIEWER)
-  add_subdirectory(textures ${CMAKE_BINARY_DIR}/texture_generator)  # its output goes to textures/
+  add_subdirectory(texture_generator)  # writes build/textures/
   add_subdirectory(viewer)
 endif()
 add_subdirectory(cli)
