@@ -9,6 +9,7 @@ add_library(clothsim_core
   src/cloth_metrics.cpp
   src/cloth_mesh.cpp
   src/obj_export.cpp
+  src/obj_sequence.cpp
   src/atomic_file.cpp
   src/scene_loader.cpp
   src/bvh.cpp
@@ -19,6 +20,7 @@ add_library(clothsim_core
   src/robust_self_collision.cpp
   src/crossings.cpp
   src/motion.cpp
+  src/shading.cpp
 )
 target_include_directories(clothsim_core PUBLIC include)
 target_link_libraries(clothsim_core

@@ -15,6 +15,8 @@ add_library(clothsim_viewer_logic STATIC
   src/mesh_buffers.cpp
   src/sim_session.cpp
   src/sim_session_input.cpp
+  src/light_view.cpp
+  src/capture.cpp
 )
 target_include_directories(clothsim_viewer_logic PUBLIC include PRIVATE src)
 target_link_libraries(clothsim_viewer_logic PUBLIC clothsim_core PRIVATE clothsim_options)
@@ -56,6 +58,8 @@ add_library(clothsim_viewer STATIC
   src/shader_program.cpp
   src/panel.cpp
   src/screenshot.cpp
+  src/texture.cpp
+  src/shadow_map.cpp
   ${IMGUI_BACKEND_SOURCES}
 )
 target_include_directories(clothsim_viewer PUBLIC include PRIVATE src /usr/include/imgui/backends)

@@ -87,6 +87,9 @@ SCENE_CASES = [
     ("Spin axis zero", "spin_axis.json",
      scene('"box": {"center": [0, 0, 0], "half_extents": [1, 1, 1], '
            '"motion": {"spin": {"axis": [0, 0, 0], "degrees_per_second": 45}}}')),
+    ("Shading mode unknown", "shading_mode.json", scene('"shading": {"mode": "glossy"}')),
+    ("Shading texture file missing", "shading_texture.json", scene('"shading": {"texture": "no_such.png"}')),
+    ("Shading value out of range", "shading_repeat.json", scene('"shading": {"texture_repeat": 0}')),
     ("Deeply nested value", "deep.json", '{"cloth": ' + "[" * 200000 + "]" * 200000 + "}"),
     ("Grid too large for memory", "grid_too_large.json",
      '{"cloth": {"width": 1, "height": 1, "num_width_points": 100000, "num_height_points": 100000}}'),
