@@ -32,7 +32,10 @@ add_library(clothsim_options INTERFACE)
 # code round identically and the fast step matches the reference bit for bit.
 # -fno-math-errno: sqrt is then one instruction the loops can vectorise (nothing reads errno).
 # -fno-trapping-math: lets floor() and float-to-int conversions vectorise; no rounding changes.
-target_compile_options(clothsim_options INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno
+# -Wno-missing-field-initializers: shapes are aggregates whose trailing members
+# (friction, motion) have defaults; leaving them out in {origin, radius} means those.
+target_compile_options(clothsim_options INTERFACE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers
+  -ffp-contract=off -fno-math-errno
   -fno-trapping-math
   $<$<CONFIG:Release>:-O3>)
 if(CLOTHSIM_HAS_MARCH_NATIVE)

@@ -385,6 +385,8 @@ TEST(ViewerMouse, ShiftDragMovesTheColliderUnderTheCursor) {
   const Vec3 q0 = *clothsim::ray_plane_point(first, hit, view.camera.forward());
   EXPECT_NEAR((releases[0].vectors.at(0) - (sphere.origin + end - q0)).norm(), 0, 1e-6) << describe(r);
   EXPECT_GT((end - q0).norm(), 0.05);
+}
+
 // --- the shading modes (docs/shading.md) ----------------------------------------------
 
 // Pixels in the albedo's yellow (red and green well above blue) and navy (blue well above both).
@@ -406,8 +408,10 @@ ViewerRun quilt_shots(const std::vector<std::string>& groups) {
   long frame = 11;
   for (const std::string& group : groups) {
     std::istringstream items(group);
-    for (std::string key; std::getline(items, key, ',');) keys += "," + std::to_string(frame) + ":" + key;
-    keys += "," + std::to_string(frame++) + ":S";
+    // (appended piece by piece: GCC 12 warns falsely, -Wrestrict, on "," + s + ":" + key here)
+    const std::string at = "," + std::to_string(frame++) + ":";
+    for (std::string key; std::getline(items, key, ',');) keys.append(at).append(key);
+    keys.append(at).append("S");
   }
   return run_clothsim("-f '" + scene("quilt") + "' --frames " + std::to_string(frame) + " --keys '" + keys + "'");
 }
