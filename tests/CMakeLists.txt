@@ -18,6 +18,7 @@ set(CORE_TESTS
   obj_loader_test
   wind_test
   tearing_test
+  features_together_test
   triangle_collision_test
   crossings_test
   robust_self_collision_test

@@ -230,6 +230,29 @@ TEST(Tearing, ObjOfATornClothHasFewerFaces) {
 // A 2 x 2 grid: triangle 0 = (0, 2, 1) flat, triangle 1 = (1, 2, 3) tilted by
 // lifting mass 3. Tearing 3-1 drops triangle 1: masses 1 and 2 then take
 // triangle 0's normal alone, mass 3 (no triangle left) the default (0, 1, 0).
+// The air pushes only on cloth that is there: a torn triangle gets no wind.
+// 2 x 2 grid: mass 3 lies only in triangle 1 = (1, 2, 3); tearing 3-1 drops it.
+TEST(Tearing, WindSkipsTornTriangles) {
+  const ClothModel m = grid(2, 2);
+  SimParams params;
+  params.tear_stretch = 2.0;
+  params.wind.direction = Vec3(0, 1, 0);  // straight through the flat (xz) cloth
+  params.wind.speed = 5.0;
+  ClothState s = m.initial_state();
+  StepWorkspace ws(m);
+  accumulate_wind_forces(m, params, s, ws);
+  const double intact_push = ws.wind_force[1][3];
+  EXPECT_GT(intact_push, 0.0);
+  const double mass1_both = ws.wind_force[1][1];
+  const SpringSlot slot = spring_slot(m, 3, 1);
+  s.spring_alive[slot.family][slot.slot] = 0.0;
+  accumulate_wind_forces(m, params, s, ws);
+  EXPECT_EQ(ws.wind_force[1][3], 0.0);  // only in the torn triangle
+  // mass 1 keeps triangle 0's third: the two triangles have equal area and normal, so half
+  EXPECT_NEAR(ws.wind_force[1][1], 0.5 * mass1_both, 1e-15);
+  EXPECT_GT(ws.wind_force[1][0], 0.0);
+}
+
 TEST(Tearing, NormalsComeOnlyFromIntactTriangles) {
   const ClothModel m = grid(2, 2);
   ClothState s = m.initial_state();

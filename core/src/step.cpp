@@ -96,7 +96,9 @@ void wind_triangle_forces(const ClothModel& model, const SimParams& params, cons
     const Vec3 centroid = (p0 + p1 + p2) / 3.0;
     const Vec3 velocity = ((p0 - l0) + (p1 - l1) + (p2 - l2)) / (3.0 * dt);
     const Vec3 air = wind_velocity(params.wind, centroid, state.time);
-    const Vec3 third = triangle_aerodynamic_force(params.wind, p0, p1, p2, air - velocity) / 3.0;
+    // a torn triangle is a hole: no cloth there for the air to push
+    const bool torn = params.tearing() && !triangle_intact(model, state, t);
+    const Vec3 third = torn ? Vec3::Zero() : Vec3(triangle_aerodynamic_force(params.wind, p0, p1, p2, air - velocity) / 3.0);
     for (int axis = 0; axis < 3; ++axis) ws.triangle_wind_force[axis][t] = third[axis];
   }
 }
