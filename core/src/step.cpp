@@ -400,27 +400,14 @@ void provot_correct(Vec3& pa, bool a_pinned, Vec3& pb, bool b_pinned, double res
   }
 }
 
-// The first slot in [begin, end) whose spring is over its limit, or end. Checks
-// a chunk of springs in one vectorised pass and looks closer only at a chunk
-// that has one.
-int first_over_limit(const double* x, const double* y, const double* z, std::ptrdiff_t off, const double* rest,
-                     const double* exists, int begin, int end) {
-  constexpr int chunk = 64;
-  for (int start = begin; start < end; start += chunk) {
-    const int stop = std::min(start + chunk, end);
-    if (!any_over_limit(x, y, z, off, rest, exists, start, stop)) continue;
-    for (int a = start; a < stop; ++a)
-      if (any_over_limit(x, y, z, off, rest, exists, a, a + 1)) return a;
-  }
-  return end;
-}
-
 void enforce_provot(const ClothModel& model, ClothState& state) {
   // Sequential in spring order (Gauss-Seidel), as the original: each
-  // correction sees the ones before it. Every spring, enabled or not.
-  // Springs under their limit are skipped without a visit: the scan after a
-  // correction restarts at the next spring with the corrected positions, so
-  // every spring is checked with exactly the positions the original sees.
+  // correction sees the ones before it. Every intact spring, enabled or not.
+  // Springs are checked 64, then 8 at a time in vectorised passes, each made
+  // when the sweep reaches them; only a group of 8 that holds a spring over
+  // its limit is walked one by one. A skipped spring is under its limit with
+  // the positions it has when its turn comes, so skipping it changes nothing.
+  constexpr int chunk = 64, group = 8;
   double* x = state.position[0].data();
   double* y = state.position[1].data();
   double* z = state.position[2].data();
@@ -429,13 +416,22 @@ void enforce_provot(const ClothModel& model, ClothState& state) {
     const std::ptrdiff_t off = fam.offset;
     const double* rest = fam.rest_length.data();
     const double* alive = state.spring_alive[&fam - model.spring_families.data()].data();  // torn: not held
-    for (int a = first_over_limit(x, y, z, off, rest, alive, static_cast<int>(off), n); a < n;
-         a = first_over_limit(x, y, z, off, rest, alive, a + 1, n)) {
-      const int b = static_cast<int>(a - off);
-      Vec3 pa = state.get(a), pb = state.get(b);
-      provot_correct(pa, model.pinned[a], pb, model.pinned[b], rest[a]);
-      state.set(a, pa);
-      state.set(b, pb);
+    auto over = [&](int begin, int end) { return any_over_limit(x, y, z, off, rest, alive, begin, end); };
+    for (int c = static_cast<int>(off); c < n; c += chunk) {
+      const int c_end = std::min(c + chunk, n);
+      if (!over(c, c_end)) continue;
+      for (int g = c; g < c_end; g += group) {
+        const int g_end = std::min(g + group, c_end);
+        if (!over(g, g_end)) continue;
+        for (int a = g; a < g_end; ++a) {
+          if (!over(a, a + 1)) continue;
+          const int b = static_cast<int>(a - off);
+          Vec3 pa = state.get(a), pb = state.get(b);
+          provot_correct(pa, model.pinned[a], pb, model.pinned[b], rest[a]);
+          state.set(a, pa);
+          state.set(b, pb);
+        }
+      }
     }
   }
 }
