@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
 
@@ -86,17 +87,31 @@ TEST(SpatialHash, BuildingInPartsGivesTheSameBucketsAsOnePart) {
   for (int p = 0; p < 3; ++p) parts.count_range(p, cuts[p], cuts[p + 1]);
   parts.place_buckets(3);
   for (int p = 0; p < 3; ++p) parts.scatter_range(p, pos, cuts[p], cuts[p + 1]);
-  EXPECT_EQ(parts.entries(), whole.entries());
-  for (int b = 0; b <= whole.bucket_count(); ++b) ASSERT_EQ(parts.bucket_start(b), whole.bucket_start(b));
-  for (int e = 0; e < n; ++e) {
-    const int i = whole.entries()[e];
-    EXPECT_EQ(parts.sorted_position()[1][e], pos[1][i]);
-    EXPECT_EQ(parts.sorted_key()[e], cell_key(pos[0][i], pos[1][i], pos[2][i], box));
+  // the same masses in every bucket, in increasing order (buckets may lie in another order)
+  for (int b = 0; b < whole.bucket_count(); ++b) {
+    auto masses = [&](const SpatialHash& h) {
+      std::vector<int> out(h.entries().begin() + h.bucket_begin(b), h.entries().begin() + h.bucket_end(b));
+      for (int e = h.bucket_begin(b); e < h.bucket_end(b); ++e) {
+        const int i = h.entries()[e];
+        EXPECT_EQ(h.sorted_position()[1][e], pos[1][i]);
+        EXPECT_EQ(h.sorted_key()[e], cell_key(pos[0][i], pos[1][i], pos[2][i], box));
+      }
+      return out;
+    };
+    const std::vector<int> want = masses(whole), got = masses(parts);
+    ASSERT_EQ(got, want) << "bucket " << b;
+    EXPECT_TRUE(std::is_sorted(want.begin(), want.end()));
   }
-  // each bucket lists its masses in increasing order
+  // rebuilt with the masses moved, the buckets of the first build empty out
+  Coords moved = pos;
+  for (double& v : moved[0]) v += 10.0;
+  whole.build(moved, box);
   for (int b = 0; b < whole.bucket_count(); ++b)
-    for (int e = whole.bucket_start(b) + 1; e < whole.bucket_start(b + 1); ++e)
-      EXPECT_LT(whole.entries()[e - 1], whole.entries()[e]);
+    for (int e = whole.bucket_begin(b); e < whole.bucket_end(b); ++e)
+      EXPECT_GT(whole.sorted_position()[0][e], 9.0);
+  int listed = 0;
+  for (int b = 0; b < whole.bucket_count(); ++b) listed += whole.bucket_end(b) - whole.bucket_begin(b);
+  EXPECT_EQ(listed, n);
 }
 
 TEST(SpatialHash, CrowdedBucketsAreExactlyThoseWithTwoMassesAndTheSharesCoverThem) {
@@ -108,12 +123,13 @@ TEST(SpatialHash, CrowdedBucketsAreExactlyThoseWithTwoMassesAndTheSharesCoverThe
   std::vector<int> want;
   long long pairs_work = 0;
   for (int b = 0; b < hash.bucket_count(); ++b) {
-    const int size = hash.bucket_start(b + 1) - hash.bucket_start(b);
+    const int size = hash.bucket_end(b) - hash.bucket_begin(b);
     if (size >= 2) want.push_back(b), pairs_work += 1LL * size * size;
   }
   ASSERT_GT(want.size(), 10u);
-  EXPECT_EQ(std::vector<int>(hash.crowded_buckets().begin(), hash.crowded_buckets().begin() + hash.crowded_count()),
-            want);
+  std::vector<int> got(hash.crowded_buckets().begin(), hash.crowded_buckets().begin() + hash.crowded_count());
+  std::sort(got.begin(), got.end());
+  EXPECT_EQ(got, want);
   // three shares: contiguous, covering every crowded bucket, each with about a third of the work
   int next = 0;
   for (int p = 0; p < 3; ++p) {
@@ -123,7 +139,7 @@ TEST(SpatialHash, CrowdedBucketsAreExactlyThoseWithTwoMassesAndTheSharesCoverThe
     long long work = 0;
     for (int c = r.begin; c < r.end; ++c) {
       const int b = hash.crowded_buckets()[c];
-      const long long size = hash.bucket_start(b + 1) - hash.bucket_start(b);
+      const long long size = hash.bucket_end(b) - hash.bucket_begin(b);
       work += size * size;
     }
     EXPECT_NEAR(static_cast<double>(work), pairs_work / 3.0, pairs_work * 0.1) << "part " << p;

@@ -48,13 +48,19 @@ void SpatialHash::reserve(int particle_count, int max_parts) {
   key_.assign(particle_count, 0);
   bucket_of_.assign(particle_count, 0);
   entries_.assign(particle_count, 0);
-  cell_start_.assign(buckets + 2, 0);
+  bucket_begin_.assign(buckets, 0);
+  bucket_end_.assign(buckets, 0);
+  used_.assign(std::min<std::size_t>(buckets, particle_count), 0);
+  used_count_ = 0;
   for (auto& axis : sorted_position_) axis.assign(particle_count + sorted_padding, 0.0);
   sorted_key_.assign(particle_count + sorted_padding, 0);
-  crowded_.assign(buckets, 0);
-  crowded_work_.assign(buckets + 1, 0);
+  crowded_.assign(used_.size(), 0);
+  crowded_work_.assign(used_.size() + 1, 0);
   crowded_count_ = 0;
-  part_cursor_.assign(std::max(max_parts, 1), std::vector<int>(buckets, 0));
+  const int parts = std::max(max_parts, 1);
+  part_cursor_.assign(parts, std::vector<int>(buckets, 0));
+  first_used_.assign(parts, std::vector<int>(particle_count, 0));
+  first_used_count_.assign(parts, 0);
 }
 
 namespace {
@@ -75,32 +81,48 @@ void SpatialHash::compute_keys(const Coords& position, const Vec3& box_size, int
 }
 
 void SpatialHash::count_range(int part, int begin, int end) {
-  std::vector<int>& count = part_cursor_[part];
-  std::fill(count.begin(), count.end(), 0);
-  for (int i = begin; i < end; ++i) ++count[bucket_of_[i]];
+  int* count = part_cursor_[part].data();
+  // the part's cursors of its last build are the only non-zero counts
+  const std::vector<int>& previous = first_used_[part];
+  for (int k = 0; k < first_used_count_[part]; ++k) count[previous[k]] = 0;
+  int* first = first_used_[part].data();
+  int used = 0;
+  for (int i = begin; i < end; ++i) {
+    const std::uint32_t b = bucket_of_[i];
+    first[used] = static_cast<int>(b);
+    used += count[b]++ == 0;  // branch-free append of a bucket new to this part
+  }
+  first_used_count_[part] = used;
 }
 
 void SpatialHash::place_buckets(int parts) {
-  // bucket b starts after every mass of the buckets before it; within b, part
-  // p's masses after those of parts 0 .. p - 1, so each bucket lists its
-  // masses in increasing order. The counts become each part's write cursors.
-  const int buckets = bucket_count();
-  int running = 0;
+  // the buckets of the last build become unused again
+  for (int k = 0; k < used_count_; ++k) bucket_begin_[used_[k]] = bucket_end_[used_[k]] = 0;
+  used_count_ = 0;
   crowded_count_ = 0;
-  for (int b = 0; b < buckets; ++b) {
-    const int start = running;
-    for (int p = 0; p < parts; ++p) {
-      const int count = part_cursor_[p][b];
-      part_cursor_[p][b] = running;
-      running += count;
+  // each used bucket starts after every mass of the buckets placed before it;
+  // within it, part p's masses come after those of parts 0 .. p - 1, so it
+  // lists its masses in increasing order. Counts become write cursors.
+  int running = 0;
+  for (int p = 0; p < parts; ++p) {
+    for (int k = 0; k < first_used_count_[p]; ++k) {
+      const int b = first_used_[p][k];
+      if (bucket_end_[b] > 0) continue;  // an earlier part placed it
+      const int start = running;
+      for (int q = p; q < parts; ++q) {  // parts before p have no mass in b
+        const int count = part_cursor_[q][b];
+        part_cursor_[q][b] = count > 0 ? running : 0;  // zero stays zero (count_range resets only its own)
+        running += count;
+      }
+      bucket_begin_[b] = start;
+      bucket_end_[b] = running;
+      used_[used_count_++] = b;
+      const long long size = running - start;
+      crowded_[crowded_count_] = b;
+      crowded_work_[crowded_count_ + 1] = crowded_work_[crowded_count_] + size * size;
+      crowded_count_ += size >= 2;  // branch-free append
     }
-    cell_start_[b + 1] = start;
-    const long long size = running - start;
-    crowded_[crowded_count_] = b;
-    crowded_work_[crowded_count_ + 1] = crowded_work_[crowded_count_] + size * size;
-    crowded_count_ += size >= 2;  // branch-free append
   }
-  cell_start_[buckets + 1] = running;
 }
 
 SpatialHash::Range SpatialHash::crowded_share(int part, int parts) const {

@@ -232,16 +232,16 @@ inline void load_lanes(Vector& v, const T* p) {
   std::memcpy(&v, p, sizeof v);
 }
 
-// Whether any of masses e + 1 .. last - 1 (bucket order) shares e's box and is
-// in contact with it. Reads whole vectors past `last` (the hash pads its
-// sorted arrays) and masks those lanes off.
-bool contact_after(const double* px, const double* py, const double* pz, const CellKey* key, int e, int last,
-                   double min_dist) {
+// Sets the lanes of `found` where one of masses e + 1 .. last - 1 (bucket
+// order) shares e's box and is in contact with it. Reads whole vectors past
+// `last` (the hash pads its sorted arrays) and masks those lanes off.
+// (`found` by reference: a vector returned by value changes the ABI without AVX-512)
+[[gnu::always_inline]] inline void find_contacts_after(LaneBits& found, const double* px, const double* py, const double* pz, const CellKey* key,
+                         int e, int last, double min_dist) {
   const LaneBits lane = {0, 1, 2, 3, 4, 5, 6, 7};
   const Lanes ex = Lanes{} + px[e], ey = Lanes{} + py[e], ez = Lanes{} + pz[e];
   const LaneBits ek = LaneBits{} + static_cast<std::int64_t>(key[e]);
   const double min_dist2 = min_dist * min_dist;
-  LaneBits any = {};
   for (int start = e + 1; start < last; start += lane_count) {
     Lanes x, y, z;
     LaneBits k;
@@ -249,11 +249,14 @@ bool contact_after(const double* px, const double* py, const double* pz, const C
     const Lanes dx = ex - x, dy = ey - y, dz = ez - z;
     const Lanes dist2 = dx * dx + dy * dy + dz * dz;
     // the test of in_contact(), lane by lane
-    any |= (dist2 < min_dist2) & (dist2 != 0.0) & (k == ek) & (lane < last - start);
+    found |= (dist2 < min_dist2) & (dist2 != 0.0) & (k == ek) & (lane < last - start);
   }
-  std::int64_t found = 0;
-  for (int l = 0; l < lane_count; ++l) found |= any[l];
-  return found != 0;
+}
+
+[[gnu::always_inline]] inline bool any_lane(const LaneBits& v) {
+  std::int64_t any = 0;
+  for (int l = 0; l < lane_count; ++l) any |= v[l];
+  return any != 0;
 }
 
 void swap_positions(ClothState& state) {
@@ -283,11 +286,16 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
   const double steps = params.simulation_steps;
   for (int c = buckets.begin; c < buckets.end; ++c) {
     const int b = hash.crowded_buckets()[c];
-    const int first = hash.bucket_start(b), last = hash.bucket_start(b + 1);
+    const int first = hash.bucket_begin(b), last = hash.bucket_end(b);
+    // most buckets, and most masses of the others, touch nobody: vector scans say so
+    LaneBits bucket_contacts = {};
+    for (int e = first; e < last; ++e) find_contacts_after(bucket_contacts, px, py, pz, key, e, last, min_dist);
+    if (!any_lane(bucket_contacts)) continue;
     for (int e = first; e < last; ++e) sx[e] = sy[e] = sz[e] = count[e] = 0;
     for (int e = first; e < last; ++e) {
-      // most masses touch nobody: one vectorised count over the bucket says so
-      if (!contact_after(px, py, pz, key, e, last, min_dist)) continue;
+      LaneBits contacts = {};
+      find_contacts_after(contacts, px, py, pz, key, e, last, min_dist);
+      if (!any_lane(contacts)) continue;
       for (int g = e + 1; g < last; ++g) {
         if (key[g] != key[e]) continue;
         const double dx = px[e] - px[g], dy = py[e] - py[g], dz = pz[e] - pz[g];

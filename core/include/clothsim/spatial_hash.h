@@ -1,7 +1,7 @@
 #pragma once
 // Spatial hash of Part 4: space cut into boxes of size w x h x t; masses in
 // the same box are collision candidates. Built by counting sort into flat
-// arrays (cell_start / entries) that are allocated once and reused.
+// arrays (bucket ranges / entries) that are allocated once and reused.
 #include <cstdint>
 #include <vector>
 
@@ -26,10 +26,14 @@ class SpatialHash {
   // Building is a counting sort in phases that threads share, each thread
   // taking one part (a range of masses, parts in increasing order):
   //   compute_keys  the box and bucket of masses [begin, end)     any part
-  //   count_range   how many of a part's masses fall in each bucket
-  //   place_buckets where each bucket, and each part within it, starts  (one thread)
+  //   count_range   how many of a part's masses fall in each bucket, and
+  //                 which buckets it is the first to use
+  //   place_buckets where each used bucket, and each part within it, starts  (one thread)
   //   scatter_range each part writes its masses into their buckets
   // with a barrier between phases. build() runs them all on one thread.
+  // Only used buckets are visited after counting (a few hundred of 4096 at
+  // 50 x 50), so the buckets lie in entries() in the order they were first
+  // used, not by index: each bucket is independent, so nothing depends on it.
   void compute_keys(const Coords& position, const Vec3& box_size, int begin, int end);
   void count_range(int part, int begin, int end);
   void place_buckets(int parts);
@@ -38,11 +42,13 @@ class SpatialHash {
   int max_parts() const { return static_cast<int>(part_cursor_.size()); }
 
   int bucket_count() const { return static_cast<int>(mask_) + 1; }
-  // Bucket b's masses are entries()[bucket_start(b) .. bucket_start(b + 1)), in
-  // increasing order. A bucket may hold masses of two boxes: compare sorted_key().
-  int bucket_start(int b) const { return cell_start_[b + 1]; }
+  // Bucket b's masses are entries()[bucket_begin(b) .. bucket_end(b)), in
+  // increasing order (empty when b is unused). A bucket may hold masses of two
+  // boxes: compare sorted_key().
+  int bucket_begin(int b) const { return bucket_begin_[b]; }
+  int bucket_end(int b) const { return bucket_end_[b]; }
   // The buckets holding two masses or more (the only ones with pairs to test),
-  // in increasing order: crowded_buckets()[0 .. crowded_count()).
+  // crowded_buckets()[0 .. crowded_count()), in their order in entries().
   const std::vector<int>& crowded_buckets() const { return crowded_; }
   int crowded_count() const { return crowded_count_; }
   // Part `part` of `parts` of the crowded buckets, [begin, end) into
@@ -64,7 +70,7 @@ class SpatialHash {
   void for_each_neighbour(int i, Fn&& fn) const {
     const CellKey k = key_[i];
     const std::uint32_t b = bucket(k);
-    for (int e = bucket_start(b); e < bucket_start(b + 1); ++e) {
+    for (int e = bucket_begin_[b]; e < bucket_end_[b]; ++e) {
       const int j = entries_[e];
       if (j != i && key_[j] == k) fn(j);
     }
@@ -75,7 +81,7 @@ class SpatialHash {
   template <class Fn>
   void for_each_entry_in_box(CellKey k, Fn&& fn) const {
     const std::uint32_t b = bucket(k);
-    for (int e = bucket_start(b); e < bucket_start(b + 1); ++e)
+    for (int e = bucket_begin_[b]; e < bucket_end_[b]; ++e)
       if (sorted_key_[e] == k) fn(e);
   }
 
@@ -85,14 +91,21 @@ class SpatialHash {
   std::uint32_t mask_ = 0;          // bucket count - 1 (a power of two)
   std::vector<CellKey> key_;        // per mass
   std::vector<std::uint32_t> bucket_of_;  // per mass
-  std::vector<int> cell_start_;     // bucket b starts at [b + 1]; [buckets + 1] = mass count
+  std::vector<int> bucket_begin_, bucket_end_;  // per bucket; 0, 0 when unused
+  std::vector<int> used_;           // the buckets used by the last build, first used_count_
+  int used_count_ = 0;
   std::vector<int> entries_;        // masses grouped by bucket
   Coords sorted_position_;          // positions in entries_ order
   std::vector<CellKey> sorted_key_; // keys in entries_ order
   std::vector<int> crowded_;        // buckets with >= 2 masses, first crowded_count_ used
   std::vector<long long> crowded_work_;  // [k] = sum of size^2 of crowded buckets before k
   int crowded_count_ = 0;
-  std::vector<std::vector<int>> part_cursor_;  // per part, per bucket: count, then write cursor
+  // per part, per bucket: count, then write cursor (0 where the part has no mass)
+  std::vector<std::vector<int>> part_cursor_;
+  // per part: the buckets it used, in the order of its first mass in each,
+  // first_used_count_[part] of them (place_buckets places a bucket once)
+  std::vector<std::vector<int>> first_used_;
+  std::vector<int> first_used_count_;
 };
 
 }  // namespace clothsim
