@@ -2,6 +2,8 @@
 // scalar reference written straight from the assignment.
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "clothsim/cloth_metrics.h"
 #include "clothsim/step.h"
 #include "clothsim/tearing.h"
@@ -17,6 +19,28 @@ double max_difference(const ClothState& fast, const test::ReferenceState& ref) {
   return worst;
 }
 
+// A scene stepped `steps` times by the library and by the reference, side by side.
+struct BothSteps {
+  BothSteps(Scene s, int steps)
+      : scene(std::move(s)),
+        model(build_cloth_model(scene.cloth)),
+        fast(model.initial_state()),
+        ref(test::reference_initial_state(model)),
+        ws(model) {
+    for (int k = 0; k < steps; ++k) {
+      step(model, scene.colliders, scene.params, fast, ws);
+      test::reference_step(model, scene.colliders, scene.params, ref);
+    }
+  }
+  Scene scene;
+  ClothModel model;
+  ClothState fast;
+  test::ReferenceState ref;
+  StepWorkspace ws;
+};
+
+int one_second(const Scene& s) { return s.params.frames_per_sec * s.params.simulation_steps; }
+
 class AgainstReference : public ::testing::TestWithParam<const char*> {};
 
 // One simulated second (2700 steps) of every seed scene, and of the wind
@@ -26,17 +50,9 @@ class AgainstReference : public ::testing::TestWithParam<const char*> {};
 // without FMA contraction (ISO C++ mode), so on one thread or two it rounds
 // exactly as the reference does: any difference at all is a bug.
 TEST_P(AgainstReference, OneSimulatedSecondAgrees) {
-  Scene scene = test::shipped_scene(GetParam());
-  const ClothModel model = build_cloth_model(scene.cloth);
-  ClothState fast = model.initial_state();
-  test::ReferenceState ref = test::reference_initial_state(model);
-  StepWorkspace ws(model);
-  const int steps = scene.params.frames_per_sec * scene.params.simulation_steps;
-  for (int k = 0; k < steps; ++k) {
-    step(model, scene.colliders, scene.params, fast, ws);
-    test::reference_step(model, scene.colliders, scene.params, ref);
-  }
-  EXPECT_EQ(max_difference(fast, ref), 0.0);
+  const Scene scene = test::shipped_scene(GetParam());
+  const BothSteps run(scene, one_second(scene));
+  EXPECT_EQ(max_difference(run.fast, run.ref), 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(SeedScenes, AgainstReference,
@@ -46,38 +62,23 @@ INSTANTIATE_TEST_SUITE_P(SeedScenes, AgainstReference,
 // The tear scene spring for spring: the same springs tear, at the same steps
 // (the positions above would drift apart at once otherwise), and the count agrees.
 TEST(AgainstReference, TearingBreaksTheSameSprings) {
-  Scene scene = test::shipped_scene("tear.json");
-  const ClothModel model = build_cloth_model(scene.cloth);
-  ClothState fast = model.initial_state();
-  test::ReferenceState ref = test::reference_initial_state(model);
-  StepWorkspace ws(model);
-  const int steps = scene.params.frames_per_sec * scene.params.simulation_steps;
-  for (int k = 0; k < steps; ++k) {
-    step(model, scene.colliders, scene.params, fast, ws);
-    test::reference_step(model, scene.colliders, scene.params, ref);
-  }
+  const Scene scene = test::shipped_scene("tear.json");
+  const BothSteps run(scene, one_second(scene));
   int torn = 0;
-  for (std::size_t k = 0; k < model.spring_count(); ++k) {
-    EXPECT_EQ(is_spring_alive(model, fast, k), ref.spring_alive[k]) << "spring " << k;
-    torn += !ref.spring_alive[k];
+  for (std::size_t k = 0; k < run.model.spring_count(); ++k) {
+    EXPECT_EQ(is_spring_alive(run.model, run.fast, k), run.ref.spring_alive[k]) << "spring " << k;
+    torn += !run.ref.spring_alive[k];
   }
   EXPECT_GT(torn, 0);
-  EXPECT_EQ(fast.torn_springs, torn);
+  EXPECT_EQ(run.fast.torn_springs, torn);
 }
 
 TEST(AgainstReference, DisabledSpringTypesAgreeToo) {
   Scene scene = test::shipped_scene("pinned2.json");
   scene.params.enable_shearing = false;
   scene.params.enable_bending = false;
-  const ClothModel model = build_cloth_model(scene.cloth);
-  ClothState fast = model.initial_state();
-  test::ReferenceState ref = test::reference_initial_state(model);
-  StepWorkspace ws(model);
-  for (int k = 0; k < 900; ++k) {
-    step(model, scene.colliders, scene.params, fast, ws);
-    test::reference_step(model, scene.colliders, scene.params, ref);
-  }
-  EXPECT_EQ(max_difference(fast, ref), 0.0);
+  const BothSteps run(scene, 900);
+  EXPECT_EQ(max_difference(run.fast, run.ref), 0.0);
 }
 
 // The original updates masses in place during self-collision (mass i sees

@@ -72,18 +72,18 @@ Vec3 OrbitCamera::right() const {
 
 Vec3 OrbitCamera::up() const { return right().cross(forward()).normalized(); }
 
-Mat4 OrbitCamera::view_matrix() const {
-  // the usual look-at: rows are right, up, -forward; then the eye to the origin
-  const Vec3 f = forward(), r = right(), u = up(), eye = position();
+Mat4 look_at_matrix(const Vec3& eye, const Vec3& forward, const Vec3& right, const Vec3& up) {
   Mat4 m = Mat4::Identity();
-  m.block<1, 3>(0, 0) = r.transpose();
-  m.block<1, 3>(1, 0) = u.transpose();
-  m.block<1, 3>(2, 0) = -f.transpose();
-  m(0, 3) = -r.dot(eye);
-  m(1, 3) = -u.dot(eye);
-  m(2, 3) = f.dot(eye);
+  m.block<1, 3>(0, 0) = right.transpose();
+  m.block<1, 3>(1, 0) = up.transpose();
+  m.block<1, 3>(2, 0) = -forward.transpose();
+  m(0, 3) = -right.dot(eye);
+  m(1, 3) = -up.dot(eye);
+  m(2, 3) = forward.dot(eye);
   return m;
 }
+
+Mat4 OrbitCamera::view_matrix() const { return look_at_matrix(position(), forward(), right(), up()); }
 
 Mat4 OrbitCamera::projection_matrix(double aspect) const {
   // gluPerspective; near and far follow the distance so depth precision stays useful

@@ -13,13 +13,7 @@ Mat4 light_view_projection(const Vec3& light_position, const Vec3& centre, doubl
   const Vec3 up = right.cross(forward);
   // the eye sits on the light's side, 2 radii from the centre: the box spans radius .. 3 radius
   const Vec3 eye = centre - 2.0 * radius * forward;
-  Mat4 view = Mat4::Identity();
-  view.block<1, 3>(0, 0) = right.transpose();
-  view.block<1, 3>(1, 0) = up.transpose();
-  view.block<1, 3>(2, 0) = -forward.transpose();
-  view(0, 3) = -right.dot(eye);
-  view(1, 3) = -up.dot(eye);
-  view(2, 3) = forward.dot(eye);
+  const Mat4 view = look_at_matrix(eye, forward, right, up);
   const double near = radius, far = 3.0 * radius;
   Mat4 ortho = Mat4::Identity();
   ortho(0, 0) = 1.0 / radius;

@@ -9,6 +9,10 @@ namespace clothsim {
 
 using Mat4 = Eigen::Matrix4d;
 
+// The usual look-at view matrix: rows right, up, -forward (an orthonormal
+// frame), then the eye moved to the origin.
+Mat4 look_at_matrix(const Vec3& eye, const Vec3& forward, const Vec3& right, const Vec3& up);
+
 struct CameraLimits {
   double min_distance = 0.1;   // m
   double max_distance = 20.0;  // m
