@@ -9,9 +9,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <type_traits>
 
 #include "clothsim/tearing.h"
 #include "clothsim/wind.h"
@@ -316,6 +318,53 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
   }
 }
 
+// A static plane or sphere first picks, 64 masses at a time in a vectorised
+// pass, the masses it may touch; only those go through its response. The pick
+// is conservative (a margin far above rounding), and the response returns a
+// mass it does not touch unchanged, so the result is the same bit for bit.
+struct MayTouchPlane {
+  const Plane& plane;
+  bool operator()(double x, double y, double z, double lx, double ly, double lz) const {
+    const Vec3& q = plane.point;
+    const Vec3& n = plane.normal;
+    const double dx = x - q.x(), dy = y - q.y(), dz = z - q.z();
+    const double ex = lx - q.x(), ey = ly - q.y(), ez = lz - q.z();
+    const double now = dx * n.x() + dy * n.y() + dz * n.z(), before = ex * n.x() + ey * n.y() + ez * n.z();
+    const double tol_now = 1e-12 * (std::abs(dx) + std::abs(dy) + std::abs(dz));
+    const double tol_before = 1e-12 * (std::abs(ex) + std::abs(ey) + std::abs(ez));
+    // surely on one side both times: the response leaves it alone (NaN falls through to it)
+    const bool same_side = ((now > tol_now) & (before > tol_before)) | ((now < -tol_now) & (before < -tol_before));
+    return !same_side;
+  }
+};
+
+struct MayTouchSphere {
+  const Sphere& sphere;
+  bool operator()(double x, double y, double z, double, double, double) const {
+    const double dx = x - sphere.origin.x(), dy = y - sphere.origin.y(), dz = z - sphere.origin.z();
+    return !(dx * dx + dy * dy + dz * dz > sphere.radius * sphere.radius * (1.0 + 1e-12));
+  }
+};
+
+template <class Shape, class MayTouch>
+void collide_static_range(const ClothModel& model, const Shape& shape, MayTouch may_touch, ClothState& state,
+                          Range r) {
+  constexpr int chunk = 64;
+  const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
+  const double *lx = state.last_position[0].data(), *ly = state.last_position[1].data(),
+               *lz = state.last_position[2].data();
+  for (int start = r.begin; start < r.end; start += chunk) {
+    const int len = std::min(chunk, r.end - start);
+    std::uint8_t touch[chunk];
+    for (int q = 0; q < len; ++q) {
+      const int i = start + q;
+      touch[q] = may_touch(x[i], y[i], z[i], lx[i], ly[i], lz[i]) & !model.pinned[i];
+    }
+    for (int q = 0; q < len; ++q)
+      if (touch[q]) state.set(start + q, collide_shape(shape, state.get(start + q), state.get_last(start + q)));
+  }
+}
+
 // Each collider sweeps the range in turn (masses are independent, so this is
 // collide_all per mass with the loops swapped): the shape is made ready for
 // the step [t0, t1] once per sweep (its pose, when it moves), and a sweep is
@@ -323,6 +372,12 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
 void collide_range(const ClothModel& model, const Colliders& colliders, ClothState& state, double t0,
                    double t1, Range r) {
   for_each_collider(colliders, [&](const auto& shape) {
+    using Shape = std::decay_t<decltype(shape)>;
+    if constexpr (std::is_same_v<Shape, Plane>) {
+      if (!shape.motion.moves()) return collide_static_range(model, shape, MayTouchPlane{shape}, state, r);
+    } else if constexpr (std::is_same_v<Shape, Sphere>) {
+      if (!shape.motion.moves()) return collide_static_range(model, shape, MayTouchSphere{shape}, state, r);
+    }
     const ShapeInStep ready(shape, t0, t1);
     for (int i = r.begin; i < r.end; ++i) {
       if (model.pinned[i]) continue;
