@@ -3,6 +3,8 @@
 // friction slows sliding).
 #include <gtest/gtest.h>
 
+#include "expect_vec3.h"
+
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -18,9 +20,7 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-void expect_near(const Vec3& got, const Vec3& want, double tol = 1e-12) {
-  EXPECT_NEAR((got - want).norm(), 0.0, tol) << "got " << got.transpose() << " want " << want.transpose();
-}
+using test::expect_near;
 
 // ---- box ----
 

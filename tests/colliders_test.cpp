@@ -2,12 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include "expect_vec3.h"
+
 namespace clothsim {
 namespace {
 
-void expect_near(const Vec3& got, const Vec3& want, double tol = 1e-12) {
-  EXPECT_NEAR((got - want).norm(), 0.0, tol) << "got " << got.transpose() << " want " << want.transpose();
-}
+using test::expect_near;
 
 TEST(Sphere, OutsideIsUntouched) {
   const Sphere s{{0, 0, 0}, 1.0, 0.3};

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "expect_vec3.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -22,9 +24,7 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-void expect_near(const Vec3& got, const Vec3& want, double tol = 1e-12) {
-  EXPECT_NEAR((got - want).norm(), 0.0, tol) << "got " << got.transpose() << " want " << want.transpose();
-}
+using test::expect_near;
 
 // ---- poses ----
 
