@@ -15,6 +15,7 @@
 #include <string>
 #include <type_traits>
 
+#include "clothsim/spin_barrier.h"
 #include "clothsim/tearing.h"
 #include "clothsim/wind.h"
 
@@ -535,73 +536,73 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
   StepProfile& prof = ws.profile;
   const int threads =
       n >= parallel_threshold ? std::min(ws.threads > 0 ? ws.threads : omp_get_max_threads(), ws.max_threads()) : 1;
+  SpinBarrier barrier;
+  // Stage times are booked by whichever thread arrives last at a barrier,
+  // while the others wait: the time since the previous booking.
+  Clock::time_point mark = Clock::now();
+  double interleaved_force_time = 0.0;  // thread 0's, booked as forces rather than integrate
 #pragma omp parallel num_threads(threads)
   {
+#pragma omp single
+    barrier.reset(omp_get_num_threads());
     const int t = omp_get_thread_num(), team = omp_get_num_threads();
     const Range mine = share(n, t, team);
     const Range my_triangles = share(triangle_count, t, team);
-    Clock::time_point mark = Clock::now();  // the master's clock is the one that counts
-    // Waits for every thread, then the master books the time since its last mark.
-    auto sync = [&](double& slot) {
-#pragma omp barrier
-#pragma omp master
-      slot += seconds_since(mark);
+    // Waits for every thread, then books the time since the last booking (plus `then`'s own time) to `slot`.
+    auto sync = [&](double& slot, auto&& then) {
+      barrier.wait([&] {
+        then();
+        slot += seconds_since(mark);
+      });
     };
+    auto nothing = [] {};
     for (int s = 0; s < steps; ++s) {
       // forces: wind (skipped entirely when off), external and springs
       if (wind) {
         wind_triangle_forces(model, params, state, ws, my_triangles);
-#pragma omp barrier
+        barrier.wait();
         gather_wind_forces(ws, mine);
       }
       // spring forces and damped Verlet (new position into last_position),
       // interleaved; first the slots that the thread before this one gathers
       const int lead_end = std::min(mine.begin + lead, mine.end);
       spring_forces(model, params, state, ws, {mine.begin, lead_end});
-      sync(prof.forces);
-      const double interleaved_force_time = forces_then_verlet(model, params, state, ws, mine, lead_end, lead, t == 0);
-#pragma omp barrier
-#pragma omp master
-      {
+      sync(prof.forces, nothing);
+      const double force_time = forces_then_verlet(model, params, state, ws, mine, lead_end, lead, t == 0);
+      if (t == 0) interleaved_force_time = force_time;
+      sync(prof.integrate, [&] {
         swap_positions(state);
         prof.forces += interleaved_force_time;
         prof.integrate -= interleaved_force_time;
-      }
-      sync(prof.integrate);
+      });
       // keep masses of the cloth apart
       if (self_collision) {
         ws.hash.compute_keys(state.position, box, mine.begin, mine.end);
         ws.hash.count_range(t, mine.begin, mine.end);
-#pragma omp barrier
-#pragma omp master
-        ws.hash.place_buckets(team);
-#pragma omp barrier
+        barrier.wait([&] { ws.hash.place_buckets(team); });
         ws.hash.scatter_range(t, state.position, mine.begin, mine.end);
-#pragma omp barrier
+        barrier.wait();
         const SpatialHash::Range crowded = ws.hash.crowded_share(t, team);
         self_collide_buckets(model, params, state, ws, {crowded.begin, crowded.end});
-        if (params.self_collision == SelfCollisionMode::robust) {  // one thread: contacts chain (Gauss-Seidel)
-#pragma omp barrier
-#pragma omp master
-          robust_self_collide(model, params, state, ws.robust);
-        }
-        sync(prof.self_collision);
+        sync(prof.self_collision, [&] {
+          // one thread: its contacts chain (Gauss-Seidel)
+          if (params.self_collision == SelfCollisionMode::robust) robust_self_collide(model, params, state, ws.robust);
+        });
       }
       // push masses out of the colliders, at their poses over this step (state.time is its start)
       collide_range(model, colliders, state, state.time, state.time + params.dt(), mine);
-      sync(prof.colliders);
-      // springs past the tear limit break (docs/tearing.md), then no spring
-      // longer than 1.1 rest length (sequential, see enforce_provot)
-#pragma omp master
-      {
+      // then, on the last thread to get here: springs past the tear limit break
+      // (docs/tearing.md), then no spring longer than 1.1 rest length
+      // (sequential, see enforce_provot)
+      barrier.wait([&] {
+        prof.colliders += seconds_since(mark);
         if (params.tearing()) tear_springs(model, params, state);
         enforce_provot(model, state);
         state.time += params.dt();
         ++state.step_count;
         ++prof.steps;
         prof.provot += seconds_since(mark);
-      }
-#pragma omp barrier
+      });
     }
   }
 }
