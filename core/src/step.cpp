@@ -24,6 +24,11 @@ namespace {
 
 // Grids smaller than this run on one thread: the barriers cost more than they save.
 constexpr int parallel_threshold = 1024;
+// With the thread count left to the stepper (StepWorkspace::threads = 0), grids
+// smaller than this run on one thread: on the 2-core machine of
+// docs/performance.md two threads were slower at 50 x 50 and 100 x 100 (each
+// step's positions move between the cores' caches) and faster at 200 x 200.
+constexpr int auto_parallel_threshold = 20000;
 
 using Clock = std::chrono::steady_clock;
 
@@ -534,8 +539,8 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
   const Vec3 box = model.hash_box_size();
   const int lead = static_cast<int>(enabled_max_offset(model, params));
   StepProfile& prof = ws.profile;
-  const int threads =
-      n >= parallel_threshold ? std::min(ws.threads > 0 ? ws.threads : omp_get_max_threads(), ws.max_threads()) : 1;
+  const int wanted = ws.threads > 0 ? ws.threads : n >= auto_parallel_threshold ? omp_get_max_threads() : 1;
+  const int threads = n >= parallel_threshold ? std::min(wanted, ws.max_threads()) : 1;
   SpinBarrier barrier;
   // Stage times are booked by whichever thread arrives last at a barrier,
   // while the others wait: the time since the previous booking.
@@ -577,11 +582,15 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
       });
       // keep masses of the cloth apart
       if (self_collision) {
+        // boxes and buckets in parallel; the counting sort on the last thread
+        // to arrive: split, its threads write next to each other in every
+        // bucket, and it took 3x as long on two threads as on one
         ws.hash.compute_keys(state.position, box, mine.begin, mine.end);
-        ws.hash.count_range(t, mine.begin, mine.end);
-        barrier.wait([&] { ws.hash.place_buckets(team); });
-        ws.hash.scatter_range(t, state.position, mine.begin, mine.end);
-        barrier.wait();
+        barrier.wait([&] {
+          ws.hash.count_range(0, 0, n);
+          ws.hash.place_buckets(1);
+          ws.hash.scatter_range(0, state.position, 0, n);
+        });
         const SpatialHash::Range crowded = ws.hash.crowded_share(t, team);
         self_collide_buckets(model, params, state, ws, {crowded.begin, crowded.end});
         sync(prof.self_collision, [&] {

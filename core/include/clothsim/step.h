@@ -36,7 +36,9 @@ struct StepWorkspace {
   SpatialHash hash;
   RobustSelfCollisionWorkspace robust;  // SelfCollisionMode::robust's hash
   StepProfile profile;
-  int threads = 0;  // 0 = OpenMP's default; 1 = single thread; at most max_threads()
+  // 0: the stepper's choice (one thread below 20,000 masses, else OpenMP's
+  // default); k > 0: k threads (at most max_threads(), one below 1,024 masses)
+  int threads = 0;
   int max_threads() const { return hash.max_parts(); }
 };
 
