@@ -23,6 +23,7 @@ set(CORE_TESTS
   crossings_test
   robust_self_collision_test
   motion_test
+  spin_barrier_test
 )
 # Minutes under the sanitizers: the sanitizer run leaves these out (label slow).
 set(SLOW_TESTS reference_step_test scenes_end_to_end_test robust_self_collision_test)
