@@ -133,6 +133,36 @@ void gather_wind_forces(StepWorkspace& ws, Range r) {
   for (int q = 0; q < len; ++q) force[q] = (force[q] + as_a[q]) - as_b[q];
 }
 
+// verlet()'s sums and update in one pass for the usual case, all six
+// families on: each mass's force stays in a register instead of being stored
+// and reloaded once per family. The same operations in the same order, so
+// the same bits. Six named pointers, not an array: GCC turns an array of
+// pointers into gathers.
+template <bool with_wind>
+[[gnu::noinline]] void verlet_six_families(const double* const* fam_force, const std::ptrdiff_t* fam_offset,
+                                           double external, const double* __restrict wind,
+                                           const double* __restrict cur, double* __restrict next,
+                                           const double* __restrict free_weight, double keep, double dt2_over_m,
+                                           int begin, int end) {
+  const double *__restrict a0 = fam_force[0], *__restrict b0 = fam_force[0] + fam_offset[0];
+  const double *__restrict a1 = fam_force[1], *__restrict b1 = fam_force[1] + fam_offset[1];
+  const double *__restrict a2 = fam_force[2], *__restrict b2 = fam_force[2] + fam_offset[2];
+  const double *__restrict a3 = fam_force[3], *__restrict b3 = fam_force[3] + fam_offset[3];
+  const double *__restrict a4 = fam_force[4], *__restrict b4 = fam_force[4] + fam_offset[4];
+  const double *__restrict a5 = fam_force[5], *__restrict b5 = fam_force[5] + fam_offset[5];
+  for (int p = begin; p < end; ++p) {
+    double force = with_wind ? external + wind[p] : external;
+    force = (force + a0[p]) - b0[p];
+    force = (force + a1[p]) - b1[p];
+    force = (force + a2[p]) - b2[p];
+    force = (force + a3[p]) - b3[p];
+    force = (force + a4[p]) - b4[p];
+    force = (force + a5[p]) - b5[p];
+    const double w = free_weight[p];
+    next[p] = cur[p] + w * keep * (cur[p] - next[p]) + w * force * dt2_over_m;
+  }
+}
+
 // Damped Verlet over [begin, end), written into last_position (swapped after):
 // x(t+dt) = x(t) + (1 - d/100) (x(t) - x(t-dt)) + F/m dt^2; pinned masses stay.
 void verlet(const ClothModel& model, const SimParams& params, ClothState& state, StepWorkspace& ws, Range r) {
@@ -156,6 +186,15 @@ void verlet(const ClothModel& model, const SimParams& params, ClothState& state,
     const double* __restrict wind = params.wind.enabled() ? ws.wind_force[axis].data() : nullptr;
     const double* __restrict cur = state.position[axis].data();
     double* __restrict next = state.last_position[axis].data();
+    if (families == spring_family_count) {
+      if (wind)
+        verlet_six_families<true>(fam_force, fam_offset, external, wind, cur, next, free_weight, keep, dt2_over_m,
+                                  r.begin, r.end);
+      else
+        verlet_six_families<false>(fam_force, fam_offset, external, wind, cur, next, free_weight, keep, dt2_over_m,
+                                   r.begin, r.end);
+      continue;
+    }
     // In blocks that stay in L1, so each loop below is a plain vectorised sweep.
     constexpr int block = 512;
     for (int start = r.begin; start < r.end; start += block) {
