@@ -241,21 +241,17 @@ double forces_then_verlet(const ClothModel& model, const SimParams& params, Clot
   return force_seconds;
 }
 
-// Whether the intact spring at slot a (b = a - off) is longer than 1.1 rest:
-// excess > 0 where it is.
-inline bool over_limit(const double* __restrict x, const double* __restrict y, const double* __restrict z,
-                       std::ptrdiff_t off, const double* __restrict rest, const double* __restrict alive, int a) {
-  const double dx = x[a - off] - x[a], dy = y[a - off] - y[a], dz = z[a - off] - z[a];
-  const double max_len = 1.1 * rest[a];
-  return (alive[a] * (dx * dx + dy * dy + dz * dz - max_len * max_len)) > 0.0;
-}
-
-// Whether any spring of one family in slots [begin, end) is over its limit.
+// Whether any spring of one family in slots [begin, end) is longer than 1.1 rest.
 bool any_over_limit(const double* __restrict x, const double* __restrict y, const double* __restrict z,
-                    std::ptrdiff_t off, const double* __restrict rest, const double* __restrict alive, int begin,
+                    std::ptrdiff_t off, const double* __restrict rest, const double* __restrict exists, int begin,
                     int end) {
-  int over = 0;  // a sum of 0/1 vectorises where a bool does not
-  for (int a = begin; a < end; ++a) over += over_limit(x, y, z, off, rest, alive, a);
+  // excess > 0 where a spring is over its limit; a sum of 0/1 vectorises where a bool does not
+  int over = 0;
+  for (int a = begin; a < end; ++a) {
+    const double dx = x[a - off] - x[a], dy = y[a - off] - y[a], dz = z[a - off] - z[a];
+    const double max_len = 1.1 * rest[a];
+    over += (exists[a] * (dx * dx + dy * dy + dz * dz - max_len * max_len)) > 0.0;
+  }
   return over > 0;
 }
 
@@ -515,13 +511,11 @@ void provot_correct(Vec3& pa, bool a_pinned, Vec3& pb, bool b_pinned, double res
 void enforce_provot(const ClothModel& model, ClothState& state) {
   // Sequential in spring order (Gauss-Seidel), as the original: each
   // correction sees the ones before it. Every intact spring, enabled or not.
-  // Springs are checked 256, then 32, then 8 at a time in vectorised passes,
-  // each made when the sweep reaches them; only a group of 8 that holds a
-  // spring over its limit is walked one by one. A skipped spring is under its
-  // limit with the positions it has when its turn comes, so skipping it
-  // changes nothing.
-  constexpr int piece[] = {256, 32, 8};
-  constexpr int levels = sizeof piece / sizeof piece[0];
+  // Springs are checked 64, then 8 at a time in vectorised passes, each made
+  // when the sweep reaches them; only a group of 8 that holds a spring over
+  // its limit is walked one by one. A skipped spring is under its limit with
+  // the positions it has when its turn comes, so skipping it changes nothing.
+  constexpr int chunk = 64, group = 8;
   double* x = state.position[0].data();
   double* y = state.position[1].data();
   double* z = state.position[2].data();
@@ -531,16 +525,14 @@ void enforce_provot(const ClothModel& model, ClothState& state) {
     const double* rest = fam.rest_length.data();
     const double* alive = state.spring_alive[&fam - model.spring_families.data()].data();  // torn: not held
     auto over = [&](int begin, int end) { return any_over_limit(x, y, z, off, rest, alive, begin, end); };
-    auto walk = [&](auto& self, int begin, int end, int level) -> void {
-      for (int c = begin; c < end; c += piece[level]) {
-        const int c_end = std::min(c + piece[level], end);
-        if (!over(c, c_end)) continue;
-        if (level + 1 < levels) {
-          self(self, c, c_end, level + 1);
-          continue;
-        }
-        for (int a = c; a < c_end; ++a) {
-          if (!over_limit(x, y, z, off, rest, alive, a)) continue;
+    for (int c = static_cast<int>(off); c < n; c += chunk) {
+      const int c_end = std::min(c + chunk, n);
+      if (!over(c, c_end)) continue;
+      for (int g = c; g < c_end; g += group) {
+        const int g_end = std::min(g + group, c_end);
+        if (!over(g, g_end)) continue;
+        for (int a = g; a < g_end; ++a) {
+          if (!over(a, a + 1)) continue;
           const int b = static_cast<int>(a - off);
           Vec3 pa = state.get(a), pb = state.get(b);
           provot_correct(pa, model.pinned[a], pb, model.pinned[b], rest[a]);
@@ -548,8 +540,7 @@ void enforce_provot(const ClothModel& model, ClothState& state) {
           state.set(b, pb);
         }
       }
-    };
-    walk(walk, static_cast<int>(off), n, 0);
+    }
   }
 }
 
