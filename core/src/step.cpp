@@ -63,19 +63,32 @@ Range share(int n, int t, int threads) {
   return {cut(t), cut(t + 1)};
 }
 
-// Hooke for one family over slots [begin, end), b = a - off:
+struct Force3 {
+  double x, y, z;
+};
+
+// Hooke for the spring at slot a of a family, b = a - off:
 // F_a = ks (|pb - pa| - l) / |pb - pa| (pb - pa) on a, and -F_a on b.
+[[gnu::always_inline]] inline Force3 spring_force(const double* x, const double* y, const double* z,
+                                                  std::ptrdiff_t a, std::ptrdiff_t off, const double* rest,
+                                                  const double* alive, double ks) {
+  const double dx = x[a - off] - x[a], dy = y[a - off] - y[a], dz = z[a - off] - z[a];
+  const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+  const double stretch_force = alive[a] * ks * (len - rest[a]);  // loaded unconditionally: vectorises
+  const double s = len > 0.0 ? stretch_force / len : 0.0;
+  return {s * dx, s * dy, s * dz};
+}
+
+// One family's forces over slots [begin, end), stored per slot (the force on end a).
 void family_forces(const double* __restrict x, const double* __restrict y, const double* __restrict z,
                    std::ptrdiff_t off, const double* __restrict rest, const double* __restrict exists,
                    double ks, double* __restrict fx, double* __restrict fy, double* __restrict fz, int begin,
                    int end) {
   for (int a = begin; a < end; ++a) {
-    const double dx = x[a - off] - x[a], dy = y[a - off] - y[a], dz = z[a - off] - z[a];
-    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const double s = len > 0.0 ? exists[a] * ks * (len - rest[a]) / len : 0.0;
-    fx[a] = s * dx;
-    fy[a] = s * dy;
-    fz[a] = s * dz;
+    const Force3 f = spring_force(x, y, z, a, off, rest, exists, ks);
+    fx[a] = f.x;
+    fy[a] = f.y;
+    fz[a] = f.z;
   }
 }
 
@@ -163,6 +176,67 @@ template <bool with_wind>
   }
 }
 
+// Spring forces and Verlet in one pass, for masses [begin, end) whose
+// springs have both ends in the cloth (begin >= the largest offset, end <= n -
+// it), all six families on: each spring's force is computed at both its ends
+// (twice, with spring_force()) and summed in verlet()'s order, so the result
+// is the same bits as storing the forces and gathering them, without the
+// 18 force arrays' stores and loads.
+struct GatherInputs {
+  const double *x, *y, *z;                       // positions now
+  double *next_x, *next_y, *next_z;              // positions one step ago, overwritten with the next
+  const double *wind_x, *wind_y, *wind_z;        // per-mass wind force, or null
+  const double* free_weight;
+  const double* rest[spring_family_count];
+  const double* alive[spring_family_count];
+  std::ptrdiff_t offset[spring_family_count];
+  double ks, keep, dt2_over_m;
+  double external[3];
+};
+
+template <bool with_wind>
+[[gnu::noinline]] void gather_forces_verlet(const GatherInputs& in, int begin, int end) {
+  const double *x = in.x, *y = in.y, *z = in.z;
+  double *nx = in.next_x, *ny = in.next_y, *nz = in.next_z;
+  const double *wx = in.wind_x, *wy = in.wind_y, *wz = in.wind_z;
+  const double* free_weight = in.free_weight;
+  // named, not indexed: GCC turns an array of pointers into gathers
+  const double *r0 = in.rest[0], *r1 = in.rest[1], *r2 = in.rest[2], *r3 = in.rest[3], *r4 = in.rest[4],
+               *r5 = in.rest[5];
+  const double *l0 = in.alive[0], *l1 = in.alive[1], *l2 = in.alive[2], *l3 = in.alive[3], *l4 = in.alive[4],
+               *l5 = in.alive[5];
+  const std::ptrdiff_t o0 = in.offset[0], o1 = in.offset[1], o2 = in.offset[2], o3 = in.offset[3],
+                       o4 = in.offset[4], o5 = in.offset[5];
+  const double ks = in.ks, keep = in.keep, dt2_over_m = in.dt2_over_m;
+  const double ex = in.external[0], ey = in.external[1], ez = in.external[2];
+  // next_* alias none of the inputs, and mass p writes only its own (ivdep:
+  // __restrict on these copies made GCC 12 give up on the loop)
+#pragma GCC ivdep
+  for (int p = begin; p < end; ++p) {
+    double fx = with_wind ? ex + wx[p] : ex;
+    double fy = with_wind ? ey + wy[p] : ey;
+    double fz = with_wind ? ez + wz[p] : ez;
+    // as end a of the family's spring at slot p, then end b of the one at p + offset
+    auto add_family = [&](const double* rest, const double* alive, std::ptrdiff_t off) {
+      const Force3 as_a = spring_force(x, y, z, p, off, rest, alive, ks);
+      const Force3 as_b = spring_force(x, y, z, p + off, off, rest, alive, ks);
+      fx = (fx + as_a.x) - as_b.x;
+      fy = (fy + as_a.y) - as_b.y;
+      fz = (fz + as_a.z) - as_b.z;
+    };
+    add_family(r0, l0, o0);
+    add_family(r1, l1, o1);
+    add_family(r2, l2, o2);
+    add_family(r3, l3, o3);
+    add_family(r4, l4, o4);
+    add_family(r5, l5, o5);
+    const double w = free_weight[p];
+    nx[p] = x[p] + w * keep * (x[p] - nx[p]) + w * fx * dt2_over_m;
+    ny[p] = y[p] + w * keep * (y[p] - ny[p]) + w * fy * dt2_over_m;
+    nz[p] = z[p] + w * keep * (z[p] - nz[p]) + w * fz * dt2_over_m;
+  }
+}
+
 // Damped Verlet over [begin, end), written into last_position (swapped after):
 // x(t+dt) = x(t) + (1 - d/100) (x(t) - x(t-dt)) + F/m dt^2; pinned masses stay.
 void verlet(const ClothModel& model, const SimParams& params, ClothState& state, StepWorkspace& ws, Range r) {
@@ -239,6 +313,54 @@ double forces_then_verlet(const ClothModel& model, const SimParams& params, Clot
     verlet(model, params, state, ws, {start, stop});
   }
   return force_seconds;
+}
+
+// Whether forces_and_verlet_fused() may run: all six families on, and the
+// first and last `lead` masses (whose springs leave the cloth) each inside one
+// thread's range, far enough apart that no two threads compute a slot.
+bool fusable(const ClothModel& model, const SimParams& params, int lead, int team) {
+  for (const SpringFamily& fam : model.spring_families)
+    if (!params.spring_type_enabled(static_cast<int>(fam.type))) return false;
+  const int n = model.particle_count;
+  return n >= 3 * lead && share(n, 0, team).end >= lead && share(n, team - 1, team).begin <= n - lead;
+}
+
+// Spring forces and Verlet over the thread's masses r: the masses within
+// `lead` of either end of the cloth through the stored forces (their springs
+// leave the cloth), the rest with gather_forces_verlet(). Needs no other
+// thread's work, so no barrier.
+void forces_and_verlet_fused(const ClothModel& model, const SimParams& params, ClothState& state, StepWorkspace& ws,
+                             Range r, int lead) {
+  const int n = model.particle_count;
+  const Range head = {r.begin, std::min(r.end, lead)}, tail = {std::max(r.begin, n - lead), r.end};
+  for (const Range& edge : {head, tail}) {
+    if (edge.begin >= edge.end) continue;
+    spring_forces(model, params, state, ws, {edge.begin, std::min(edge.end + lead, n)});
+    verlet(model, params, state, ws, edge);
+  }
+  const int begin = std::max(r.begin, lead), end = std::min(r.end, n - lead);
+  if (begin >= end) return;
+  const double mass = model.point_mass(params), dt = params.dt();
+  GatherInputs in{};
+  in.x = state.position[0].data(), in.y = state.position[1].data(), in.z = state.position[2].data();
+  in.next_x = state.last_position[0].data(), in.next_y = state.last_position[1].data(),
+  in.next_z = state.last_position[2].data();
+  const bool wind = params.wind.enabled();
+  if (wind) in.wind_x = ws.wind_force[0].data(), in.wind_y = ws.wind_force[1].data(), in.wind_z = ws.wind_force[2].data();
+  in.free_weight = model.free_weight.data();
+  for (int f = 0; f < spring_family_count; ++f) {
+    in.rest[f] = model.spring_families[f].rest_length.data();
+    in.alive[f] = state.spring_alive[f].data();
+    in.offset[f] = model.spring_families[f].offset;
+  }
+  in.ks = params.ks;
+  in.keep = 1.0 - params.damping / 100.0;
+  in.dt2_over_m = dt * dt / mass;
+  for (int axis = 0; axis < 3; ++axis) in.external[axis] = mass * params.gravity[axis];
+  if (wind)
+    gather_forces_verlet<true>(in, begin, end);
+  else
+    gather_forces_verlet<false>(in, begin, end);
 }
 
 // Whether any spring of one family in slots [begin, end) is longer than 1.1 rest.
@@ -592,6 +714,7 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
     const int t = omp_get_thread_num(), team = omp_get_num_threads();
     const Range mine = share(n, t, team);
     const Range my_triangles = share(triangle_count, t, team);
+    const bool fused = fusable(model, params, lead, team);
     // Waits for every thread, then books the time since the last booking (plus `then`'s own time) to `slot`.
     auto sync = [&](double& slot, auto&& then) {
       barrier.wait([&] {
@@ -607,18 +730,22 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
         barrier.wait();
         gather_wind_forces(ws, mine);
       }
-      // spring forces and damped Verlet (new position into last_position),
-      // interleaved; first the slots that the thread before this one gathers
-      const int lead_end = std::min(mine.begin + lead, mine.end);
-      spring_forces(model, params, state, ws, {mine.begin, lead_end});
-      sync(prof.forces, nothing);
-      const double force_time = forces_then_verlet(model, params, state, ws, mine, lead_end, lead, t == 0);
-      if (t == 0) interleaved_force_time = force_time;
-      sync(prof.integrate, [&] {
-        swap_positions(state);
-        prof.forces += interleaved_force_time;
-        prof.integrate -= interleaved_force_time;
-      });
+      // spring forces and damped Verlet (new position into last_position)
+      if (fused) {  // one pass, booked as forces (integrate stays 0)
+        forces_and_verlet_fused(model, params, state, ws, mine, lead);
+        sync(prof.forces, [&] { swap_positions(state); });
+      } else {  // interleaved; first the slots that the thread before this one gathers
+        const int lead_end = std::min(mine.begin + lead, mine.end);
+        spring_forces(model, params, state, ws, {mine.begin, lead_end});
+        sync(prof.forces, nothing);
+        const double force_time = forces_then_verlet(model, params, state, ws, mine, lead_end, lead, t == 0);
+        if (t == 0) interleaved_force_time = force_time;
+        sync(prof.integrate, [&] {
+          swap_positions(state);
+          prof.forces += interleaved_force_time;
+          prof.integrate -= interleaved_force_time;
+        });
+      }
       // keep masses of the cloth apart
       if (self_collision) {
         // boxes and buckets in parallel; the counting sort on the last thread
