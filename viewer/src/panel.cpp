@@ -218,8 +218,11 @@ void Panel::draw_stats(const SimSession& session, bool paused) {
               m.spring_count(SpringType::shearing), m.spring_count(SpringType::bending));
   if (session.state().torn_springs > 0) ImGui::Text("%d springs torn", session.state().torn_springs);
   const StepProfile& p = s.stage_ms_per_frame;
-  ImGui::Text("ms/frame: forces %.2f, integrate %.2f, self-coll. %.2f,", p.forces, p.integrate,
-              p.self_collision);
+  if (p.integrate > 0.0)
+    ImGui::Text("ms/frame: forces %.2f, integrate %.2f, self-coll. %.2f,", p.forces, p.integrate,
+                p.self_collision);
+  else  // one pass (step.h, StepProfile)
+    ImGui::Text("ms/frame: forces + integrate %.2f, self-coll. %.2f,", p.forces, p.self_collision);
   ImGui::Text("          colliders %.2f, provot %.2f", p.colliders, p.provot);
   ImGui::Text("frame %ld, t = %.3f s", session.simulated_frames(), session.state().time);
   if (session.instability().unstable)
