@@ -139,6 +139,13 @@ void gather_wind_forces(StepWorkspace& ws, Range r) {
   }
 }
 
+// Damped Verlet for one coordinate: x(t+dt) = x(t) + (1 - d/100) (x(t) -
+// x(t-dt)) + F/m dt^2, with w = 0 for a pinned mass (it stays). The one
+// formula of every Verlet sweep below, so they all round the same way.
+inline double verlet_position(double now, double before, double w, double keep, double force, double dt2_over_m) {
+  return now + w * keep * (now - before) + w * force * dt2_over_m;
+}
+
 // force[q] += as_a[q], then -= as_b[q]: a family's springs seen from their end a and end b.
 // Its own function: inlined into verlet's family loop GCC vectorises it with gathers (3x slower).
 [[gnu::noinline]] void add_spring_ends(double* __restrict force, const double* __restrict as_a,
@@ -172,7 +179,7 @@ template <bool with_wind>
     force = (force + a4[p]) - b4[p];
     force = (force + a5[p]) - b5[p];
     const double w = free_weight[p];
-    next[p] = cur[p] + w * keep * (cur[p] - next[p]) + w * force * dt2_over_m;
+    next[p] = verlet_position(cur[p], next[p], w, keep, force, dt2_over_m);
   }
 }
 
@@ -231,9 +238,9 @@ template <bool with_wind>
     add_family(r4, l4, o4);
     add_family(r5, l5, o5);
     const double w = free_weight[p];
-    nx[p] = x[p] + w * keep * (x[p] - nx[p]) + w * fx * dt2_over_m;
-    ny[p] = y[p] + w * keep * (y[p] - ny[p]) + w * fy * dt2_over_m;
-    nz[p] = z[p] + w * keep * (z[p] - nz[p]) + w * fz * dt2_over_m;
+    nx[p] = verlet_position(x[p], nx[p], w, keep, fx, dt2_over_m);
+    ny[p] = verlet_position(y[p], ny[p], w, keep, fy, dt2_over_m);
+    nz[p] = verlet_position(z[p], nz[p], w, keep, fz, dt2_over_m);
   }
 }
 
@@ -285,7 +292,7 @@ void verlet(const ClothModel& model, const SimParams& params, ClothState& state,
       for (int q = 0; q < len; ++q) {
         const int p = start + q;
         const double w = free_weight[p];
-        next[p] = cur[p] + w * keep * (cur[p] - next[p]) + w * force[q] * dt2_over_m;
+        next[p] = verlet_position(cur[p], next[p], w, keep, force[q], dt2_over_m);
       }
     }
   }
