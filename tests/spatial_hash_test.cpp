@@ -75,34 +75,47 @@ Coords random_positions(int n, unsigned seed) {
   return pos;
 }
 
-TEST(SpatialHash, BuildingInPartsGivesTheSameBucketsAsOnePart) {
+// The sort walks four interleaved quarters of the masses: every mass is
+// listed once, in the bucket of its box, in increasing order within a bucket,
+// with its position and key alongside; for mass counts that do not split
+// evenly, and for fewer masses than quarters.
+TEST(SpatialHash, EveryMassIsListedOnceInIncreasingOrderWithinItsBucket) {
+  for (const int count : {1, 2, 3, 5, 601}) {
+    const Coords pos = random_positions(count, 11);
+    SpatialHash hash;
+    hash.reserve(count);
+    hash.build(pos, box);
+    std::vector<int> listed_bucket(count, -1);
+    for (int b = 0; b < hash.bucket_count(); ++b) {
+      for (int e = hash.bucket_begin(b); e < hash.bucket_end(b); ++e) {
+        const int i = hash.entries()[e];
+        ASSERT_EQ(listed_bucket[i], -1) << "mass " << i << " listed twice";
+        listed_bucket[i] = b;
+        if (e > hash.bucket_begin(b)) {
+          EXPECT_LT(hash.entries()[e - 1], i) << "bucket " << b;
+        }
+        EXPECT_EQ(hash.sorted_position()[0][e], pos[0][i]);
+        EXPECT_EQ(hash.sorted_position()[1][e], pos[1][i]);
+        EXPECT_EQ(hash.sorted_position()[2][e], pos[2][i]);
+        EXPECT_EQ(hash.sorted_key()[e], cell_key(pos[0][i], pos[1][i], pos[2][i], box));
+      }
+    }
+    for (int i = 0; i < count; ++i) {
+      ASSERT_NE(listed_bucket[i], -1) << "mass " << i << " of " << count << " not listed";
+      for (int j = 0; j < i; ++j)  // one box, one bucket
+        if (cell_key(pos[0][i], pos[1][i], pos[2][i], box) == cell_key(pos[0][j], pos[1][j], pos[2][j], box)) {
+          EXPECT_EQ(listed_bucket[i], listed_bucket[j]);
+        }
+    }
+  }
+}
+
+TEST(SpatialHash, RebuildingEmptiesTheBucketsOfTheLastBuild) {
   const int n = 601;
   const Coords pos = random_positions(n, 11);
-  SpatialHash whole, parts;
+  SpatialHash whole;
   whole.reserve(n);
-  parts.reserve(n, 3);
   whole.build(pos, box);
-  const int cuts[4] = {0, 150, 151, n};  // uneven, one part of a single mass
-  for (int p = 0; p < 3; ++p) parts.compute_keys(pos, box, cuts[p], cuts[p + 1]);
-  for (int p = 0; p < 3; ++p) parts.count_range(p, cuts[p], cuts[p + 1]);
-  parts.place_buckets(3);
-  for (int p = 0; p < 3; ++p) parts.scatter_range(p, pos, cuts[p], cuts[p + 1]);
-  // the same masses in every bucket, in increasing order (buckets may lie in another order)
-  for (int b = 0; b < whole.bucket_count(); ++b) {
-    auto masses = [&](const SpatialHash& h) {
-      std::vector<int> out(h.entries().begin() + h.bucket_begin(b), h.entries().begin() + h.bucket_end(b));
-      for (int e = h.bucket_begin(b); e < h.bucket_end(b); ++e) {
-        const int i = h.entries()[e];
-        EXPECT_EQ(h.sorted_position()[1][e], pos[1][i]);
-        EXPECT_EQ(h.sorted_key()[e], cell_key(pos[0][i], pos[1][i], pos[2][i], box));
-      }
-      return out;
-    };
-    const std::vector<int> want = masses(whole), got = masses(parts);
-    ASSERT_EQ(got, want) << "bucket " << b;
-    EXPECT_TRUE(std::is_sorted(want.begin(), want.end()));
-  }
-  // rebuilt with the masses moved, the buckets of the first build empty out
   Coords moved = pos;
   for (double& v : moved[0]) v += 10.0;
   whole.build(moved, box);

@@ -40,7 +40,7 @@ CellKey cell_key(double x, double y, double z, const Vec3& box_size) {
 
 std::uint32_t SpatialHash::bucket(CellKey key) const { return static_cast<std::uint32_t>(mix(key)) & mask_; }
 
-void SpatialHash::reserve(int particle_count, int max_parts) {
+void SpatialHash::reserve(int particle_count) {
   // At least as many buckets as masses: a box holds about nine masses of a
   // flat cloth, so buckets outnumber boxes and few buckets hold two boxes.
   const std::uint32_t buckets = std::bit_ceil(static_cast<std::uint32_t>(std::max(particle_count, 2)));
@@ -57,10 +57,9 @@ void SpatialHash::reserve(int particle_count, int max_parts) {
   crowded_.assign(used_.size(), 0);
   crowded_work_.assign(used_.size() + 1, 0);
   crowded_count_ = 0;
-  const int parts = std::max(max_parts, 1);
-  part_cursor_.assign(parts, std::vector<int>(buckets, 0));
-  first_used_.assign(parts, std::vector<int>(particle_count, 0));
-  first_used_count_.assign(parts, 0);
+  cursor_.assign(buckets, 0);
+  first_used_.assign(particle_count, 0);
+  first_used_count_ = 0;
 }
 
 namespace {
@@ -80,48 +79,39 @@ void SpatialHash::compute_keys(const Coords& position, const Vec3& box_size, int
                    box_size.z(), mask_, key_.data(), bucket_of_.data(), begin, end);
 }
 
-void SpatialHash::count_range(int part, int begin, int end) {
-  int* count = part_cursor_[part].data();
-  // the part's cursors of its last build are the only non-zero counts
-  const std::vector<int>& previous = first_used_[part];
-  for (int k = 0; k < first_used_count_[part]; ++k) count[previous[k]] = 0;
-  int* first = first_used_[part].data();
+void SpatialHash::count_buckets() {
+  int* count = cursor_.data();
+  // the cursors of the last build are the only non-zero counts
+  for (int k = 0; k < first_used_count_; ++k) count[first_used_[k]] = 0;
+  int* first = first_used_.data();
   int used = 0;
-  for (int i = begin; i < end; ++i) {
-    const std::uint32_t b = bucket_of_[i];
+  for (std::uint32_t b : bucket_of_) {
     first[used] = static_cast<int>(b);
-    used += count[b]++ == 0;  // branch-free append of a bucket new to this part
+    used += count[b]++ == 0;  // branch-free append of a bucket new to this build
   }
-  first_used_count_[part] = used;
+  first_used_count_ = used;
 }
 
-void SpatialHash::place_buckets(int parts) {
+void SpatialHash::place_buckets() {
   // the buckets of the last build become unused again
   for (int k = 0; k < used_count_; ++k) bucket_begin_[used_[k]] = bucket_end_[used_[k]] = 0;
   used_count_ = 0;
   crowded_count_ = 0;
   // each used bucket starts after every mass of the buckets placed before it;
-  // within it, part p's masses come after those of parts 0 .. p - 1, so it
-  // lists its masses in increasing order. Counts become write cursors.
+  // counts become write cursors
   int running = 0;
-  for (int p = 0; p < parts; ++p) {
-    for (int k = 0; k < first_used_count_[p]; ++k) {
-      const int b = first_used_[p][k];
-      if (bucket_end_[b] > 0) continue;  // an earlier part placed it
-      const int start = running;
-      for (int q = p; q < parts; ++q) {  // parts before p have no mass in b
-        const int count = part_cursor_[q][b];
-        part_cursor_[q][b] = count > 0 ? running : 0;  // zero stays zero (count_range resets only its own)
-        running += count;
-      }
-      bucket_begin_[b] = start;
-      bucket_end_[b] = running;
-      used_[used_count_++] = b;
-      const long long size = running - start;
-      crowded_[crowded_count_] = b;
-      crowded_work_[crowded_count_ + 1] = crowded_work_[crowded_count_] + size * size;
-      crowded_count_ += size >= 2;  // branch-free append
-    }
+  for (int k = 0; k < first_used_count_; ++k) {
+    const int b = first_used_[k];
+    const int start = running;
+    running += cursor_[b];
+    cursor_[b] = start;
+    bucket_begin_[b] = start;
+    bucket_end_[b] = running;
+    used_[used_count_++] = b;
+    const long long size = running - start;
+    crowded_[crowded_count_] = b;
+    crowded_work_[crowded_count_ + 1] = crowded_work_[crowded_count_] + size * size;
+    crowded_count_ += size >= 2;  // branch-free append
   }
 }
 
@@ -136,23 +126,32 @@ SpatialHash::Range SpatialHash::crowded_share(int part, int parts) const {
   return {cut(part), cut(part + 1)};
 }
 
-void SpatialHash::scatter_range(int part, const Coords& position, int begin, int end) {
-  int* cursor = part_cursor_[part].data();
-  for (int i = begin; i < end; ++i) {
-    const int e = cursor[bucket_of_[i]]++;
-    entries_[e] = i;
+void SpatialHash::scatter(const Coords& position) {
+  int* cursor = cursor_.data();
+  const std::uint32_t* bucket = bucket_of_.data();
+  const CellKey* key = key_.data();
+  const double *x = position[0].data(), *y = position[1].data(), *z = position[2].data();
+  int* entries = entries_.data();
+  double *sx = sorted_position_[0].data(), *sy = sorted_position_[1].data(), *sz = sorted_position_[2].data();
+  CellKey* sorted_key = sorted_key_.data();
+  for (int i = 0; i < static_cast<int>(key_.size()); ++i) {
+    const int e = cursor[bucket[i]]++;  // masses in increasing order within each bucket
+    entries[e] = i;
     // positions and keys go along, so a bucket's are contiguous for the kernel
-    for (int axis = 0; axis < 3; ++axis) sorted_position_[axis][e] = position[axis][i];
-    sorted_key_[e] = key_[i];
+    sx[e] = x[i], sy[e] = y[i], sz[e] = z[i];
+    sorted_key[e] = key[i];
   }
 }
 
+void SpatialHash::sort(const Coords& position) {
+  count_buckets();
+  place_buckets();
+  scatter(position);
+}
+
 void SpatialHash::build(const Coords& position, const Vec3& box_size) {
-  const int n = static_cast<int>(key_.size());
-  compute_keys(position, box_size, 0, n);
-  count_range(0, 0, n);
-  place_buckets(1);
-  scatter_range(0, position, 0, n);
+  compute_keys(position, box_size, 0, static_cast<int>(key_.size()));
+  sort(position);
 }
 
 }  // namespace clothsim

@@ -7,6 +7,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -14,6 +15,9 @@
 #include <cstring>
 #include <string>
 #include <type_traits>
+#if defined(__AVX512DQ__)
+#include <immintrin.h>
+#endif
 
 #include "clothsim/spin_barrier.h"
 #include "clothsim/tearing.h"
@@ -408,25 +412,31 @@ inline void load_lanes(Vector& v, const T* p) {
   std::memcpy(&v, p, sizeof v);
 }
 
-// Sets the lanes of `found` where one of masses e + 1 .. last - 1 (bucket
-// order) shares e's box and is in contact with it. Reads whole vectors past
-// `last` (the hash pads its sorted arrays) and masks those lanes off.
-// (`found` by reference: a vector returned by value changes the ABI without AVX-512)
-[[gnu::always_inline]] inline void find_contacts_after(LaneBits& found, const double* px, const double* py, const double* pz, const CellKey* key,
-                         int e, int last, double min_dist) {
+// Bit l set where lane l is set (all ones): a comparison's lanes as a mask.
+// One instruction with AVX-512DQ; GCC extracts the lanes one by one otherwise.
+[[gnu::always_inline]] inline unsigned lane_mask(const LaneBits& v) {
+#if defined(__AVX512DQ__)
+  return _mm512_movepi64_mask(reinterpret_cast<__m512i>(v));
+#else
+  unsigned bits = 0;
+  for (int l = 0; l < lane_count; ++l) bits |= static_cast<unsigned>(v[l] & 1) << l;
+  return bits;
+#endif
+}
+
+// Lane l set where mass start + l (bucket order, before `last`) shares e's
+// box and is in contact with it: in_contact() lane by lane. Reads a whole
+// vector past `last` (the hash pads its sorted arrays) and masks those lanes off.
+[[gnu::always_inline]] inline LaneBits contact_lanes(const double* px, const double* py, const double* pz,
+                                                     const CellKey* key, int e, int start, int last,
+                                                     double min_dist2) {
   const LaneBits lane = {0, 1, 2, 3, 4, 5, 6, 7};
-  const Lanes ex = Lanes{} + px[e], ey = Lanes{} + py[e], ez = Lanes{} + pz[e];
-  const LaneBits ek = LaneBits{} + static_cast<std::int64_t>(key[e]);
-  const double min_dist2 = min_dist * min_dist;
-  for (int start = e + 1; start < last; start += lane_count) {
-    Lanes x, y, z;
-    LaneBits k;
-    load_lanes(x, px + start), load_lanes(y, py + start), load_lanes(z, pz + start), load_lanes(k, key + start);
-    const Lanes dx = ex - x, dy = ey - y, dz = ez - z;
-    const Lanes dist2 = dx * dx + dy * dy + dz * dz;
-    // the test of in_contact(), lane by lane
-    found |= (dist2 < min_dist2) & (dist2 != 0.0) & (k == ek) & (lane < last - start);
-  }
+  Lanes x, y, z;
+  LaneBits k;
+  load_lanes(x, px + start), load_lanes(y, py + start), load_lanes(z, pz + start), load_lanes(k, key + start);
+  const Lanes dx = px[e] - x, dy = py[e] - y, dz = pz[e] - z;
+  const Lanes dist2 = dx * dx + dy * dy + dz * dz;
+  return (dist2 < min_dist2) & (dist2 != 0.0) & (k == static_cast<std::int64_t>(key[e])) & (lane < last - start);
 }
 
 [[gnu::always_inline]] inline bool any_lane(const LaneBits& v) {
@@ -460,26 +470,28 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
   int* __restrict count = ws.push_count.data();
   const double min_dist = 2.0 * model.thickness;
   const double steps = params.simulation_steps;
+  const double min_dist2 = min_dist * min_dist;
   for (int c = buckets.begin; c < buckets.end; ++c) {
     const int b = hash.crowded_buckets()[c];
     const int first = hash.bucket_begin(b), last = hash.bucket_end(b);
-    // most buckets, and most masses of the others, touch nobody: vector scans say so
-    LaneBits bucket_contacts = {};
-    for (int e = first; e < last; ++e) find_contacts_after(bucket_contacts, px, py, pz, key, e, last, min_dist);
-    if (!any_lane(bucket_contacts)) continue;
-    for (int e = first; e < last; ++e) sx[e] = sy[e] = sz[e] = count[e] = 0;
+    // most buckets touch nobody: one branch-free vector scan of all their pairs says so
+    LaneBits any_contact = {};
+    for (int e = first; e < last; ++e)
+      for (int start = e + 1; start < last; start += lane_count)
+        any_contact |= contact_lanes(px, py, pz, key, e, start, last, min_dist2);
+    if (!any_lane(any_contact)) continue;
+    // the others again, pushing apart only the pairs found
+    for (int q = first; q < last; ++q) sx[q] = sy[q] = sz[q] = count[q] = 0;
     for (int e = first; e < last; ++e) {
-      LaneBits contacts = {};
-      find_contacts_after(contacts, px, py, pz, key, e, last, min_dist);
-      if (!any_lane(contacts)) continue;
-      for (int g = e + 1; g < last; ++g) {
-        if (key[g] != key[e]) continue;
-        const double dx = px[e] - px[g], dy = py[e] - py[g], dz = pz[e] - pz[g];
-        const double dist2 = dx * dx + dy * dy + dz * dz;
-        if (!in_contact(dist2, min_dist)) continue;
-        const double k = push_scale(dist2, min_dist);  // push on e: (pe - pg) k; on g: the opposite
-        sx[e] += dx * k, sy[e] += dy * k, sz[e] += dz * k, ++count[e];
-        sx[g] -= dx * k, sy[g] -= dy * k, sz[g] -= dz * k, ++count[g];
+      for (int start = e + 1; start < last; start += lane_count) {
+        for (unsigned contacts = lane_mask(contact_lanes(px, py, pz, key, e, start, last, min_dist2)); contacts;
+             contacts &= contacts - 1) {
+          const int g = start + std::countr_zero(contacts);
+          const double dx = px[e] - px[g], dy = py[e] - py[g], dz = pz[e] - pz[g];
+          const double k = push_scale(dx * dx + dy * dy + dz * dz, min_dist);  // push on e: (pe - pg) k; on g: the opposite
+          sx[e] += dx * k, sy[e] += dy * k, sz[e] += dz * k, ++count[e];
+          sx[g] -= dx * k, sy[g] -= dy * k, sz[g] -= dz * k, ++count[g];
+        }
       }
     }
     for (int e = first; e < last; ++e) {
@@ -570,8 +582,8 @@ StepWorkspace::StepWorkspace(const ClothModel& model) : robust(model) {
     for (auto& axis : force) axis.assign(padded, 0.0);
   for (auto& axis : push_sum) axis.assign(model.particle_count, 0.0);
   push_count.assign(model.particle_count, 0);
-  // one hash part per thread the machine can run
-  hash.reserve(model.particle_count, std::max({omp_get_max_threads(), omp_get_num_procs(), 2}));
+  hash.reserve(model.particle_count);
+  max_threads_ = std::max({omp_get_max_threads(), omp_get_num_procs(), 2});
   // wind: per-triangle thirds, per-mass sums, and the triangles around each mass
   const int tris = static_cast<int>(model.triangles.size());
   for (auto& axis : triangle_wind_force) axis.assign(tris, 0.0);
@@ -759,11 +771,7 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
         // to arrive: split, its threads write next to each other in every
         // bucket, and it took 3x as long on two threads as on one
         ws.hash.compute_keys(state.position, box, mine.begin, mine.end);
-        barrier.wait([&] {
-          ws.hash.count_range(0, 0, n);
-          ws.hash.place_buckets(1);
-          ws.hash.scatter_range(0, state.position, 0, n);
-        });
+        barrier.wait([&] { ws.hash.sort(state.position); });
         const SpatialHash::Range crowded = ws.hash.crowded_share(t, team);
         self_collide_buckets(model, params, state, ws, {crowded.begin, crowded.end});
         sync(prof.self_collision, [&] {

@@ -20,26 +20,18 @@ inline CellKey cell_key(const Vec3& p, const Vec3& box_size) { return cell_key(p
 class SpatialHash {
  public:
   static constexpr int sorted_padding = 8;
-  // Sizes the arrays for `particle_count` masses, built by up to `max_parts`
-  // threads; building then allocates nothing.
-  void reserve(int particle_count, int max_parts = 1);
-  // Building is a counting sort in phases that threads share, each thread
-  // taking one part (a range of masses, parts in increasing order):
-  //   compute_keys  the box and bucket of masses [begin, end)     any part
-  //   count_range   how many of a part's masses fall in each bucket, and
-  //                 which buckets it is the first to use
-  //   place_buckets where each used bucket, and each part within it, starts  (one thread)
-  //   scatter_range each part writes its masses into their buckets
-  // with a barrier between phases. build() runs them all on one thread.
-  // Only used buckets are visited after counting (a few hundred of 4096 at
-  // 50 x 50), so the buckets lie in entries() in the order they were first
-  // used, not by index: each bucket is independent, so nothing depends on it.
+  // Sizes the arrays for `particle_count` masses; building then allocates nothing.
+  void reserve(int particle_count);
+  // Building is a counting sort in two phases:
+  //   compute_keys  the box and bucket of masses [begin, end) (threads may share it, by range)
+  //   sort          counts, places and scatters every mass into its bucket (one thread)
+  // build() runs both on one thread. Only used buckets are visited after
+  // counting (a few hundred of 4096 at 50 x 50), so the buckets lie in
+  // entries() in the order they were first used, not by index: each bucket
+  // is independent, so nothing depends on it.
   void compute_keys(const Coords& position, const Vec3& box_size, int begin, int end);
-  void count_range(int part, int begin, int end);
-  void place_buckets(int parts);
-  void scatter_range(int part, const Coords& position, int begin, int end);
+  void sort(const Coords& position);
   void build(const Coords& position, const Vec3& box_size);
-  int max_parts() const { return static_cast<int>(part_cursor_.size()); }
 
   int bucket_count() const { return static_cast<int>(mask_) + 1; }
   // Bucket b's masses are entries()[bucket_begin(b) .. bucket_end(b)), in
@@ -100,12 +92,12 @@ class SpatialHash {
   std::vector<int> crowded_;        // buckets with >= 2 masses, first crowded_count_ used
   std::vector<long long> crowded_work_;  // [k] = sum of size^2 of crowded buckets before k
   int crowded_count_ = 0;
-  // per part, per bucket: count, then write cursor (0 where the part has no mass)
-  std::vector<std::vector<int>> part_cursor_;
-  // per part: the buckets it used, in the order of its first mass in each,
-  // first_used_count_[part] of them (place_buckets places a bucket once)
-  std::vector<std::vector<int>> first_used_;
-  std::vector<int> first_used_count_;
+  void count_buckets();
+  void place_buckets();
+  void scatter(const Coords& position);
+  std::vector<int> cursor_;      // per bucket: count, then write cursor (0 where unused)
+  std::vector<int> first_used_;  // the buckets used, in the order of their first mass, first_used_count_ of them
+  int first_used_count_ = 0;
 };
 
 }  // namespace clothsim

@@ -41,7 +41,10 @@ struct StepWorkspace {
   // 0: the stepper's choice (one thread below 20,000 masses, else OpenMP's
   // default); k > 0: k threads (at most max_threads(), one below 1,024 masses)
   int threads = 0;
-  int max_threads() const { return hash.max_parts(); }
+  int max_threads() const { return max_threads_; }
+
+ private:
+  int max_threads_ = 1;  // the threads the machine can run (OpenMP's count, the processors, at least 2)
 };
 
 // The stepper stopped because the cloth became unusable.
