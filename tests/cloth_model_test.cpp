@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <set>
 #include <tuple>
 
@@ -94,6 +96,29 @@ TEST(ClothModel, RestLengthIsTheInitialDistance) {
   const ClothModel m = build_cloth_model(grid(5, 4, Orientation::vertical));
   for (std::size_t s = 0; s < m.spring_count(); ++s)
     EXPECT_EQ(m.spring_rest_length[s], (m.rest_position[m.spring_a[s]] - m.rest_position[m.spring_b[s]]).norm());
+}
+
+// Provot's vector pre-test compares against this float: it must never be
+// above (1.1 rest)^2 (or a spring over its limit would be skipped), and be the
+// largest float that is not (so it lets through as little as a float can).
+TEST(ClothModel, ProvotLimitIsTheLargestFloatNotAboveTheSquaredLimit) {
+  const ClothModel m = build_cloth_model(grid(7, 5, Orientation::vertical));
+  int springs = 0;
+  for (const SpringFamily& fam : m.spring_families) {
+    ASSERT_EQ(fam.provot_limit_squared.size(), static_cast<std::size_t>(m.particle_count));
+    for (int a = 0; a < m.particle_count; ++a) {
+      const float limit = fam.provot_limit_squared[a];
+      if (fam.exists[a] == 0.0) {
+        EXPECT_EQ(limit, std::numeric_limits<float>::infinity());
+        continue;
+      }
+      ++springs;
+      const double max_len = 1.1 * fam.rest_length[a];
+      EXPECT_LE(double(limit), max_len * max_len);
+      EXPECT_GT(double(std::nextafter(limit, std::numeric_limits<float>::infinity())), max_len * max_len);
+    }
+  }
+  EXPECT_EQ(springs, static_cast<int>(m.spring_count()));
 }
 
 TEST(ClothModel, PinnedFlagsFollowGridIndices) {

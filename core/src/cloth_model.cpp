@@ -1,6 +1,8 @@
 #include "clothsim/cloth_model.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -76,6 +78,7 @@ void build_springs(ClothModel& m) {
     fam.offset = -(fam.dx + static_cast<std::ptrdiff_t>(fam.dy) * n);
     fam.rest_length.assign(m.particle_count, 0.0);
     fam.exists.assign(m.particle_count, 0.0);
+    fam.provot_limit_squared.assign(m.particle_count, std::numeric_limits<float>::infinity());
     for (int y = 0; y < rows; ++y) {
       for (int x = 0; x < n; ++x) {
         const int bx = x + fam.dx, by = y + fam.dy;
@@ -83,6 +86,10 @@ void build_springs(ClothModel& m) {
         const int a = m.index(x, y), b = m.index(bx, by);
         fam.exists[a] = 1.0;
         fam.rest_length[a] = (m.rest_position[a] - m.rest_position[b]).norm();
+        const double max_len = 1.1 * fam.rest_length[a];  // as provot_correct computes it
+        float limit = static_cast<float>(max_len * max_len);
+        if (limit > max_len * max_len) limit = std::nextafter(limit, 0.0f);
+        fam.provot_limit_squared[a] = limit;
       }
     }
     // The flat list, in the same order the step visits the family.

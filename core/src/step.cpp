@@ -374,18 +374,27 @@ void forces_and_verlet_fused(const ClothModel& model, const SimParams& params, C
     gather_forces_verlet<false>(in, begin, end);
 }
 
-// Whether any spring of one family in slots [begin, end) is longer than 1.1 rest.
-bool any_over_limit(const double* __restrict x, const double* __restrict y, const double* __restrict z,
-                    std::ptrdiff_t off, const double* __restrict rest, const double* __restrict exists, int begin,
-                    int end) {
-  // excess > 0 where a spring is over its limit; a sum of 0/1 vectorises where a bool does not
+// Whether a spring of one family in slots [begin, end) may be longer than
+// 1.1 rest: the length squared against provot_limit_squared, which counts a
+// torn spring as intact (a superset of the springs over: the sweep tests
+// those one by one with over_limit()).
+bool any_may_be_over(const double* __restrict x, const double* __restrict y, const double* __restrict z,
+                     std::ptrdiff_t off, const float* __restrict limit_squared, int begin, int end) {
+  // a sum of 0/1 vectorises where a bool does not
   int over = 0;
   for (int a = begin; a < end; ++a) {
     const double dx = x[a - off] - x[a], dy = y[a - off] - y[a], dz = z[a - off] - z[a];
-    const double max_len = 1.1 * rest[a];
-    over += (exists[a] * (dx * dx + dy * dy + dz * dz - max_len * max_len)) > 0.0;
+    over += dx * dx + dy * dy + dz * dz - limit_squared[a] > 0.0;
   }
   return over > 0;
+}
+
+// Whether the intact spring at slot a is longer than 1.1 rest: provot_correct()'s test.
+inline bool over_limit(const double* x, const double* y, const double* z, std::ptrdiff_t off, const double* rest,
+                       const double* alive, int a) {
+  const double dx = x[a - off] - x[a], dy = y[a - off] - y[a], dz = z[a - off] - z[a];
+  const double max_len = 1.1 * rest[a];
+  return alive[a] != 0.0 && dx * dx + dy * dy + dz * dz > max_len * max_len;
 }
 
 // The push on i from j is (pi - pj) times this: what brings them min_dist
@@ -652,9 +661,9 @@ void provot_correct(Vec3& pa, bool a_pinned, Vec3& pb, bool b_pinned, double res
 void enforce_provot(const ClothModel& model, ClothState& state) {
   // Sequential in spring order (Gauss-Seidel), as the original: each
   // correction sees the ones before it. Every intact spring, enabled or not.
-  // Springs are checked 64, then 8 at a time in vectorised passes, each made
-  // when the sweep reaches them; only a group of 8 that holds a spring over
-  // its limit is walked one by one. A skipped spring is under its limit with
+  // Springs are checked 64, then 8 at a time in vectorised passes (against
+  // provot_limit_squared alone), each made when the sweep reaches them; only
+  // a group of 8 that may hold a spring over its limit is walked one by one. A skipped spring is under its limit with
   // the positions it has when its turn comes, so skipping it changes nothing.
   constexpr int chunk = 64, group = 8;
   double* x = state.position[0].data();
@@ -663,17 +672,18 @@ void enforce_provot(const ClothModel& model, ClothState& state) {
   const int n = model.particle_count;
   for (const SpringFamily& fam : model.spring_families) {
     const std::ptrdiff_t off = fam.offset;
+    const float* limit_squared = fam.provot_limit_squared.data();
     const double* rest = fam.rest_length.data();
     const double* alive = state.spring_alive[&fam - model.spring_families.data()].data();  // torn: not held
-    auto over = [&](int begin, int end) { return any_over_limit(x, y, z, off, rest, alive, begin, end); };
+    auto may_be_over = [&](int begin, int end) { return any_may_be_over(x, y, z, off, limit_squared, begin, end); };
     for (int c = static_cast<int>(off); c < n; c += chunk) {
       const int c_end = std::min(c + chunk, n);
-      if (!over(c, c_end)) continue;
+      if (!may_be_over(c, c_end)) continue;
       for (int g = c; g < c_end; g += group) {
         const int g_end = std::min(g + group, c_end);
-        if (!over(g, g_end)) continue;
+        if (!may_be_over(g, g_end)) continue;
         for (int a = g; a < g_end; ++a) {
-          if (!over(a, a + 1)) continue;
+          if (!over_limit(x, y, z, off, rest, alive, a)) continue;
           const int b = static_cast<int>(a - off);
           Vec3 pa = state.get(a), pb = state.get(b);
           provot_correct(pa, model.pinned[a], pb, model.pinned[b], rest[a]);

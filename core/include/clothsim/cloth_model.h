@@ -37,6 +37,11 @@ struct SpringFamily {
   std::vector<double> rest_length; // m, per slot a; 0 where there is no spring
   std::vector<double> exists;      // 1 where slot a has a spring, else 0 (never changes: tearing
                                    // clears ClothState::spring_alive instead)
+  // m^2, per slot a: (1.1 rest_length)^2 rounded down to a float where a
+  // spring was built, infinity where none: Provot's first, vectorised test
+  // reads this one array (a float: half the bytes; rounded down, so it lets
+  // through every spring the exact test would find)
+  std::vector<float> provot_limit_squared;
 };
 
 // The six families, in the order the step and the spring list use:
