@@ -45,7 +45,7 @@ struct TwoMasses {
   }
   // Both at rest (last = now), mass 1 at x = length.
   void place(double length) { state.position[0][1] = state.last_position[0][1] = length; }
-  double& alive() { return state.spring_alive[0][1]; }  // structural left, slot a = mass 1
+  float& alive() { return state.spring_alive[0][1]; }  // structural left, slot a = mass 1
   ClothSpec spec;
   SimParams params;
   ClothModel model;
@@ -69,7 +69,10 @@ int dead_springs(const ClothModel& model, const ClothState& state) {
 TEST(Tearing, InitialStateCopiesTheModelsSpringsAllIntact) {
   const ClothModel m = grid(5, 4);
   const ClothState s = m.initial_state();
-  for (int f = 0; f < spring_family_count; ++f) EXPECT_EQ(s.spring_alive[f], m.spring_families[f].exists);
+  for (int f = 0; f < spring_family_count; ++f) {
+    const std::vector<double>& exists = m.spring_families[f].exists;
+    EXPECT_EQ(s.spring_alive[f], std::vector<float>(exists.begin(), exists.end()));
+  }
   EXPECT_EQ(s.torn_springs, 0);
   EXPECT_EQ(dead_springs(m, s), 0);
   EXPECT_EQ(intact_triangle_count(m, s), m.triangles.size());

@@ -144,7 +144,8 @@ ClothState ClothModel::initial_state() const {
     for (int i = 0; i < particle_count; ++i) s.position[axis][i] = rest_position[i][axis];
   }
   s.last_position = s.position;
-  for (int f = 0; f < spring_family_count; ++f) s.spring_alive[f] = spring_families[f].exists;
+  for (int f = 0; f < spring_family_count; ++f)
+    s.spring_alive[f].assign(spring_families[f].exists.begin(), spring_families[f].exists.end());
   return s;
 }
 

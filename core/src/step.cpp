@@ -75,7 +75,7 @@ struct Force3 {
 // F_a = ks (|pb - pa| - l) / |pb - pa| (pb - pa) on a, and -F_a on b.
 [[gnu::always_inline]] inline Force3 spring_force(const double* x, const double* y, const double* z,
                                                   std::ptrdiff_t a, std::ptrdiff_t off, const double* rest,
-                                                  const double* alive, double ks) {
+                                                  const float* alive, double ks) {
   const double dx = x[a - off] - x[a], dy = y[a - off] - y[a], dz = z[a - off] - z[a];
   const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
   const double stretch_force = alive[a] * ks * (len - rest[a]);  // loaded unconditionally: vectorises
@@ -85,11 +85,11 @@ struct Force3 {
 
 // One family's forces over slots [begin, end), stored per slot (the force on end a).
 void family_forces(const double* __restrict x, const double* __restrict y, const double* __restrict z,
-                   std::ptrdiff_t off, const double* __restrict rest, const double* __restrict exists,
+                   std::ptrdiff_t off, const double* __restrict rest, const float* __restrict alive,
                    double ks, double* __restrict fx, double* __restrict fy, double* __restrict fz, int begin,
                    int end) {
   for (int a = begin; a < end; ++a) {
-    const Force3 f = spring_force(x, y, z, a, off, rest, exists, ks);
+    const Force3 f = spring_force(x, y, z, a, off, rest, alive, ks);
     fx[a] = f.x;
     fy[a] = f.y;
     fz[a] = f.z;
@@ -199,7 +199,7 @@ struct GatherInputs {
   const double *wind_x, *wind_y, *wind_z;        // per-mass wind force, or null
   const double* free_weight;
   const double* rest[spring_family_count];
-  const double* alive[spring_family_count];
+  const float* alive[spring_family_count];
   std::ptrdiff_t offset[spring_family_count];
   double ks, keep, dt2_over_m;
   double external[3];
@@ -214,8 +214,8 @@ template <bool with_wind>
   // named, not indexed: GCC turns an array of pointers into gathers
   const double *r0 = in.rest[0], *r1 = in.rest[1], *r2 = in.rest[2], *r3 = in.rest[3], *r4 = in.rest[4],
                *r5 = in.rest[5];
-  const double *l0 = in.alive[0], *l1 = in.alive[1], *l2 = in.alive[2], *l3 = in.alive[3], *l4 = in.alive[4],
-               *l5 = in.alive[5];
+  const float *l0 = in.alive[0], *l1 = in.alive[1], *l2 = in.alive[2], *l3 = in.alive[3], *l4 = in.alive[4],
+              *l5 = in.alive[5];
   const std::ptrdiff_t o0 = in.offset[0], o1 = in.offset[1], o2 = in.offset[2], o3 = in.offset[3],
                        o4 = in.offset[4], o5 = in.offset[5];
   const double ks = in.ks, keep = in.keep, dt2_over_m = in.dt2_over_m;
@@ -228,7 +228,7 @@ template <bool with_wind>
     double fy = with_wind ? ey + wy[p] : ey;
     double fz = with_wind ? ez + wz[p] : ez;
     // as end a of the family's spring at slot p, then end b of the one at p + offset
-    auto add_family = [&](const double* rest, const double* alive, std::ptrdiff_t off) {
+    auto add_family = [&](const double* rest, const float* alive, std::ptrdiff_t off) {
       const Force3 as_a = spring_force(x, y, z, p, off, rest, alive, ks);
       const Force3 as_b = spring_force(x, y, z, p + off, off, rest, alive, ks);
       fx = (fx + as_a.x) - as_b.x;
@@ -391,7 +391,7 @@ bool any_may_be_over(const double* __restrict x, const double* __restrict y, con
 
 // Whether the intact spring at slot a is longer than 1.1 rest: provot_correct()'s test.
 inline bool over_limit(const double* x, const double* y, const double* z, std::ptrdiff_t off, const double* rest,
-                       const double* alive, int a) {
+                       const float* alive, int a) {
   const double dx = x[a - off] - x[a], dy = y[a - off] - y[a], dz = z[a - off] - z[a];
   const double max_len = 1.1 * rest[a];
   return alive[a] != 0.0 && dx * dx + dy * dy + dz * dz > max_len * max_len;
@@ -674,7 +674,7 @@ void enforce_provot(const ClothModel& model, ClothState& state) {
     const std::ptrdiff_t off = fam.offset;
     const float* limit_squared = fam.provot_limit_squared.data();
     const double* rest = fam.rest_length.data();
-    const double* alive = state.spring_alive[&fam - model.spring_families.data()].data();  // torn: not held
+    const float* alive = state.spring_alive[&fam - model.spring_families.data()].data();  // torn: not held
     auto may_be_over = [&](int begin, int end) { return any_may_be_over(x, y, z, off, limit_squared, begin, end); };
     for (int c = static_cast<int>(off); c < n; c += chunk) {
       const int c_end = std::min(c + chunk, n);

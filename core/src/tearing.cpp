@@ -7,13 +7,13 @@ namespace {
 // spring is past the limit. Branch-free, so it vectorises; returns how many of
 // the intact springs tore.
 int tear_family(const double* __restrict x, const double* __restrict y, const double* __restrict z,
-                std::ptrdiff_t off, const double* __restrict rest, double* __restrict alive, double tear_stretch,
+                std::ptrdiff_t off, const double* __restrict rest, float* __restrict alive, double tear_stretch,
                 int begin, int end) {
   int torn = 0;
   for (int a = begin; a < end; ++a) {
     const bool past = past_tear_limit(x[a - off] - x[a], y[a - off] - y[a], z[a - off] - z[a], rest[a], tear_stretch);
     torn += past && alive[a] != 0.0;
-    alive[a] = past ? 0.0 : alive[a];
+    alive[a] = past ? 0.0f : alive[a];
   }
   return torn;
 }

@@ -14,8 +14,10 @@ using Coords = std::array<std::vector<double>, 3>;  // [axis][particle], m
 // The six spring families of the grid (ClothModel::spring_families).
 inline constexpr int spring_family_count = 6;
 // Per family and slot, 1 where the spring is there and intact, 0 where it never
-// existed or has torn (docs/tearing.md); a factor in the step's sweeps.
-using SpringMasks = std::array<std::vector<double>, spring_family_count>;
+// existed or has torn (docs/tearing.md); a factor in the step's sweeps. A
+// float: 0 and 1 convert to double exactly, in half the bytes the force pass
+// streams through.
+using SpringMasks = std::array<std::vector<float>, spring_family_count>;
 
 struct ClothState {
   Coords position;           // now
