@@ -17,10 +17,13 @@ struct Fixture {
         ws(model) {
     ws.threads = 1;
     simulate_steps(model, scene.colliders, scene.params, state, ws, 675);
+    next = state;
+    simulate_steps(model, scene.colliders, scene.params, next, ws, 1);
   }
   Scene scene;
   ClothModel model;
   ClothState state;
+  ClothState next;  // one step later: some masses in other hash boxes, as from step to step
   StepWorkspace ws;
 };
 
@@ -45,14 +48,25 @@ void BM_Verlet(benchmark::State& st) {
 void BM_SelfCollision(benchmark::State& st) {
   Fixture& f = fixture(static_cast<int>(st.range(0)));
   ClothState s = f.state;
+  bool odd = false;
   for (auto _ : st) {
-    s.position = f.state.position;  // the same configuration every time
+    // this step's configuration and the next one's in turn: masses change box,
+    // as they do from step to step (the same positions twice would skip the sort)
+    s.position = (odd = !odd) ? f.next.position : f.state.position;
     self_collide(f.model, f.scene.params, s, f.ws);
   }
   st.SetItemsProcessed(st.iterations() * f.model.particle_count);
 }
 
 void BM_HashBuild(benchmark::State& st) {
+  Fixture& f = fixture(static_cast<int>(st.range(0)));
+  bool odd = false;
+  for (auto _ : st) f.ws.hash.build(((odd = !odd) ? f.next : f.state).position, f.model.hash_box_size());
+  st.SetItemsProcessed(st.iterations() * f.model.particle_count);
+}
+
+// A rebuild with every mass in the box it had (a resting cloth): the buckets stay.
+void BM_HashRebuildUnchanged(benchmark::State& st) {
   Fixture& f = fixture(static_cast<int>(st.range(0)));
   for (auto _ : st) f.ws.hash.build(f.state.position, f.model.hash_box_size());
   st.SetItemsProcessed(st.iterations() * f.model.particle_count);
@@ -81,6 +95,7 @@ void BM_WholeStep(benchmark::State& st) {
 BENCHMARK(BM_SpringForces)->Arg(50)->Arg(200);
 BENCHMARK(BM_Verlet)->Arg(50)->Arg(200);
 BENCHMARK(BM_HashBuild)->Arg(50)->Arg(200);
+BENCHMARK(BM_HashRebuildUnchanged)->Arg(50)->Arg(200);
 BENCHMARK(BM_SelfCollision)->Arg(50)->Arg(200);
 BENCHMARK(BM_Colliders)->Arg(50)->Arg(200);
 BENCHMARK(BM_Provot)->Arg(50)->Arg(200);

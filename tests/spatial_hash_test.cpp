@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -108,6 +109,40 @@ TEST(SpatialHash, EveryMassIsListedOnceInIncreasingOrderWithinItsBucket) {
         }
     }
   }
+}
+
+// A rebuild where no mass changed box keeps the buckets and refreshes the
+// positions; one mass moved to another box makes it sort again.
+TEST(SpatialHash, RebuildWithTheSameBoxesRefreshesPositionsOnly) {
+  const int n = 601;
+  Coords pos = random_positions(n, 13);
+  SpatialHash hash;
+  hash.reserve(n);
+  EXPECT_EQ(hash.compute_keys(pos, box, 0, n), n);  // all new (no build yet)
+  hash.sort(pos, n);
+  const std::vector<int> entries = hash.entries();
+  // nudge every mass toward the centre of its box: same boxes, new positions
+  for (int axis = 0; axis < 3; ++axis)
+    for (int i = 0; i < n; ++i) {
+      const double size = box[axis], cell = std::floor(pos[axis][i] / size);
+      pos[axis][i] = 0.5 * pos[axis][i] + 0.5 * (cell + 0.5) * size;
+    }
+  EXPECT_EQ(hash.compute_keys(pos, box, 0, n / 2) + hash.compute_keys(pos, box, n / 2, n), 0);
+  hash.sort(pos, 0);
+  EXPECT_EQ(hash.entries(), entries);
+  for (int e = 0; e < n; ++e)
+    for (int axis = 0; axis < 3; ++axis) EXPECT_EQ(hash.sorted_position()[axis][e], pos[axis][hash.entries()[e]]);
+  // mass 0 into a box of its own, far away: sorted again, in a bucket by itself
+  pos[0][0] = 5.0;
+  EXPECT_EQ(hash.compute_keys(pos, box, 0, n), 1);
+  hash.sort(pos, 1);
+  int listed = 0;
+  hash.for_each_entry_in_box(cell_key(pos[0][0], pos[1][0], pos[2][0], box), [&](int e) {
+    EXPECT_EQ(hash.entries()[e], 0);
+    EXPECT_EQ(hash.sorted_position()[0][e], 5.0);
+    ++listed;
+  });
+  EXPECT_EQ(listed, 1);
 }
 
 TEST(SpatialHash, RebuildingEmptiesTheBucketsOfTheLastBuild) {

@@ -58,25 +58,33 @@ void SpatialHash::reserve(int particle_count) {
   crowded_work_.assign(used_.size() + 1, 0);
   crowded_count_ = 0;
   cursor_.assign(buckets, 0);
+  sorted_ = false;
   first_used_.assign(particle_count, 0);
   first_used_count_ = 0;
 }
 
 namespace {
 
-void keys_and_buckets(const double* __restrict x, const double* __restrict y, const double* __restrict z,
-                      double bx, double by, double bz, std::uint32_t mask, CellKey* __restrict key,
-                      std::uint32_t* __restrict bucket, int begin, int end) {
-  for (int i = begin; i < end; ++i)
-    key[i] = axis_bits(x[i], bx) | (axis_bits(y[i], by) << bits_per_axis) | (axis_bits(z[i], bz) << (2 * bits_per_axis));
+// Returns how many masses changed box.
+int keys_and_buckets(const double* __restrict x, const double* __restrict y, const double* __restrict z,
+                     double bx, double by, double bz, std::uint32_t mask, CellKey* __restrict key,
+                     std::uint32_t* __restrict bucket, int begin, int end) {
+  int changed = 0;
+  for (int i = begin; i < end; ++i) {
+    const CellKey k =
+        axis_bits(x[i], bx) | (axis_bits(y[i], by) << bits_per_axis) | (axis_bits(z[i], bz) << (2 * bits_per_axis));
+    changed += k != key[i];
+    key[i] = k;
+  }
   for (int i = begin; i < end; ++i) bucket[i] = static_cast<std::uint32_t>(mix(key[i])) & mask;
+  return changed;
 }
 
 }  // namespace
 
-void SpatialHash::compute_keys(const Coords& position, const Vec3& box_size, int begin, int end) {
-  keys_and_buckets(position[0].data(), position[1].data(), position[2].data(), box_size.x(), box_size.y(),
-                   box_size.z(), mask_, key_.data(), bucket_of_.data(), begin, end);
+int SpatialHash::compute_keys(const Coords& position, const Vec3& box_size, int begin, int end) {
+  return keys_and_buckets(position[0].data(), position[1].data(), position[2].data(), box_size.x(), box_size.y(),
+                          box_size.z(), mask_, key_.data(), bucket_of_.data(), begin, end);
 }
 
 void SpatialHash::count_buckets() {
@@ -143,15 +151,24 @@ void SpatialHash::scatter(const Coords& position) {
   }
 }
 
-void SpatialHash::sort(const Coords& position) {
+void SpatialHash::sort(const Coords& position, int boxes_changed) {
+  if (boxes_changed == 0 && sorted_) {  // the same masses in the same buckets: only the positions move
+    const int* entries = entries_.data();
+    for (int axis = 0; axis < 3; ++axis) {
+      const double* __restrict p = position[axis].data();
+      double* __restrict out = sorted_position_[axis].data();
+      for (int e = 0; e < static_cast<int>(entries_.size()); ++e) out[e] = p[entries[e]];
+    }
+    return;
+  }
   count_buckets();
   place_buckets();
   scatter(position);
+  sorted_ = true;
 }
 
 void SpatialHash::build(const Coords& position, const Vec3& box_size) {
-  compute_keys(position, box_size, 0, static_cast<int>(key_.size()));
-  sort(position);
+  sort(position, compute_keys(position, box_size, 0, static_cast<int>(key_.size())));
 }
 
 }  // namespace clothsim

@@ -23,14 +23,18 @@ class SpatialHash {
   // Sizes the arrays for `particle_count` masses; building then allocates nothing.
   void reserve(int particle_count);
   // Building is a counting sort in two phases:
-  //   compute_keys  the box and bucket of masses [begin, end) (threads may share it, by range)
-  //   sort          counts, places and scatters every mass into its bucket (one thread)
+  //   compute_keys  the box and bucket of masses [begin, end) (threads may
+  //                 share it, by range); returns how many of them changed box
+  //   sort          counts, places and scatters every mass into its bucket (one
+  //                 thread), given the sum of what compute_keys returned since
+  //                 the last sort: when no mass changed box (a resting cloth)
+  //                 the buckets stay and only the sorted positions are refreshed
   // build() runs both on one thread. Only used buckets are visited after
   // counting (a few hundred of 4096 at 50 x 50), so the buckets lie in
   // entries() in the order they were first used, not by index: each bucket
   // is independent, so nothing depends on it.
-  void compute_keys(const Coords& position, const Vec3& box_size, int begin, int end);
-  void sort(const Coords& position);
+  int compute_keys(const Coords& position, const Vec3& box_size, int begin, int end);
+  void sort(const Coords& position, int boxes_changed);
   void build(const Coords& position, const Vec3& box_size);
 
   int bucket_count() const { return static_cast<int>(mask_) + 1; }
@@ -98,6 +102,7 @@ class SpatialHash {
   std::vector<int> cursor_;      // per bucket: count, then write cursor (0 where unused)
   std::vector<int> first_used_;  // the buckets used, in the order of their first mass, first_used_count_ of them
   int first_used_count_ = 0;
+  bool sorted_ = false;          // a sort has placed every mass (since reserve)
 };
 
 }  // namespace clothsim
