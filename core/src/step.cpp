@@ -664,8 +664,9 @@ void enforce_provot(const ClothModel& model, ClothState& state) {
   // correction sees the ones before it. Every intact spring, enabled or not.
   // Springs are checked 64, then 8 at a time in vectorised passes (against
   // provot_limit_squared alone), each made when the sweep reaches them; only
-  // a group of 8 that may hold a spring over its limit is walked one by one. A skipped spring is under its limit with
-  // the positions it has when its turn comes, so skipping it changes nothing.
+  // a group of 8 that may hold a spring over its limit is walked one by one.
+  // A skipped spring is under its limit with the positions it has when its
+  // turn comes, so skipping it changes nothing.
   constexpr int chunk = 64, group = 8;
   double* x = state.position[0].data();
   double* y = state.position[1].data();
