@@ -11,3 +11,9 @@ add_executable(clothsim-stage-bench stages_bench.cpp bench_scenes.cpp)
 target_link_libraries(clothsim-stage-bench PRIVATE clothsim_core clothsim_options benchmark::benchmark)
 target_compile_definitions(clothsim-stage-bench PRIVATE CLOTHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(clothsim-stage-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Per-stage minimum over single steps, and springs past the limit before Provot.
+add_executable(clothsim-stage-probe stage_probe.cpp bench_scenes.cpp)
+target_link_libraries(clothsim-stage-probe PRIVATE clothsim_core clothsim_options CLI11::CLI11)
+target_compile_definitions(clothsim-stage-probe PRIVATE CLOTHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+set_target_properties(clothsim-stage-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
