@@ -29,30 +29,6 @@ long springs_past_limit(const ClothModel& model, const ClothState& state) {
   return past;
 }
 
-void probe(const std::string& seed, int size, int threads, int steps);
-
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app("clothsim-stage-probe: per-stage minimum over single steps, and springs past 1.1 before Provot");
-  std::string seed = "pinned2";
-  int size = 0, threads = 1, steps = 1000;
-  app.add_option("--scene", seed, "Seed scene (scene/NAME.json) when --size is not given")->capture_default_str();
-  app.add_option("--size", size, "Scaled selfCollision N x N instead of a seed scene")->check(CLI::Range(2, 2000));
-  app.add_option("--threads", threads, "Threads")->capture_default_str()->check(CLI::Range(1, 256));
-  app.add_option("--steps", steps, "Single steps timed after the warm-up")->capture_default_str()->check(CLI::Range(1, 1000000));
-  CLI11_PARSE(app, argc, argv);
-  try {
-    probe(seed, size, threads, steps);
-  } catch (const std::exception& e) {  // a scene that does not load: its file, key and what was wrong
-    std::fprintf(stderr, "clothsim-stage-probe: %s\n", e.what());
-    return 1;
-  }
-  return 0;
-}
-
-namespace {
-
 void probe(const std::string& seed, int size, int threads, int steps) {
   const Scene scene = size > 0 ? bench::scaled_self_collision(size) : bench::seed_scene(seed);
   const SimParams& p = scene.params;
@@ -95,3 +71,21 @@ void probe(const std::string& seed, int size, int threads, int steps) {
 }
 
 }  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("clothsim-stage-probe: per-stage minimum over single steps, and springs past 1.1 before Provot");
+  std::string seed = "pinned2";
+  int size = 0, threads = 1, steps = 1000;
+  app.add_option("--scene", seed, "Seed scene (scene/NAME.json) when --size is not given")->capture_default_str();
+  app.add_option("--size", size, "Scaled selfCollision N x N instead of a seed scene")->check(CLI::Range(2, 2000));
+  app.add_option("--threads", threads, "Threads")->capture_default_str()->check(CLI::Range(1, 256));
+  app.add_option("--steps", steps, "Single steps timed after the warm-up")->capture_default_str()->check(CLI::Range(1, 1000000));
+  CLI11_PARSE(app, argc, argv);
+  try {
+    probe(seed, size, threads, steps);
+  } catch (const std::exception& e) {  // a scene that does not load: its file, key and what was wrong
+    std::fprintf(stderr, "clothsim-stage-probe: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
