@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bench_scenes.h"
+#include "clothsim/stability.h"
 #include "clothsim/step.h"
 
 namespace {
@@ -56,6 +57,8 @@ nlohmann::json measure(const Row& row, int threads, int repeats, double chunk_se
   auto ms = [&](double seconds) { return 1e3 * seconds / static_cast<double>(prof.steps); };
   return {{"row", row.name},
           {"particles", model.particle_count},
+          {"ks", p.ks},
+          {"stability_load", estimate_stability(model, p).load()},
           {"self_collision", p.self_collision != SelfCollisionMode::off},
           {"threads", threads},
           {"steps_per_second", median},
@@ -80,6 +83,7 @@ int main(int argc, char** argv) {
   int repeats = 5;
   double chunk = 0.4;
   bool small_only = false;
+  const double stable_load = 0.9;  // the margin the stability warning advises
   app.add_option("--json", json_path, "Also write the results as JSON to this file");
   app.add_option("--threads", thread_counts, "Thread counts to measure (default 1 2)");
   app.add_option("--sizes", sizes, "Scaled selfCollision sizes N (N x N) to measure (default 200 400)");
@@ -97,17 +101,25 @@ int main(int argc, char** argv) {
     }
   rows.push_back({"wind 45x30 (scene/wind.json)", bench::seed_scene("wind")});
   if (!small_only)
-    for (int n : sizes) rows.push_back({"selfCollision " + std::to_string(n) + "x" + std::to_string(n) + " sc on",
-                                        bench::scaled_self_collision(n)});
+    for (int n : sizes) {
+      const std::string name = "selfCollision " + std::to_string(n) + "x" + std::to_string(n) + " sc on";
+      const Scene as_defined = bench::scaled_self_collision(n);
+      rows.push_back({name, as_defined});
+      // past the explicit limit the row times Provot holding a jittering cloth:
+      // also time the stiffest material the step keeps stable (docs/stability.md)
+      const Scene stable = bench::within_stability_limit(as_defined, stable_load);
+      if (stable.params.ks < as_defined.params.ks)
+        rows.push_back({name + " ks " + std::to_string(static_cast<int>(stable.params.ks)), stable});
+    }
 
   nlohmann::json results = nlohmann::json::array();
-  std::printf("%-28s %7s %12s %8s  %s\n", "row", "threads", "steps/s", "RTF",
+  std::printf("%-36s %7s %12s %8s  %s\n", "row", "threads", "steps/s", "RTF",
               "ms/step: forces integrate self-coll colliders provot | peak MB");
   for (const Row& row : rows) {
     for (int t : thread_counts) {
       const nlohmann::json r = measure(row, t, repeats, chunk);
       const auto& st = r["stage_ms"];
-      std::printf("%-28s %7d %12.0f %8.2f  %.4f %.4f %.4f %.4f %.4f | %.0f\n", row.name.c_str(), t,
+      std::printf("%-36s %7d %12.0f %8.2f  %.4f %.4f %.4f %.4f %.4f | %.0f\n", row.name.c_str(), t,
                   r["steps_per_second"].get<double>(), r["realtime_factor"].get<double>(),
                   st["forces"].get<double>(), st["integrate"].get<double>(), st["self_collision"].get<double>(),
                   st["colliders"].get<double>(), st["provot"].get<double>(), r["peak_rss_mb"].get<double>());

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "bench_scenes.h"
+#include "clothsim/stability.h"
 #include "clothsim/step.h"
 #include "clothsim/tearing.h"
 
@@ -29,10 +30,13 @@ long springs_past_limit(const ClothModel& model, const ClothState& state) {
   return past;
 }
 
-void probe(const std::string& seed, int size, int threads, int steps) {
-  const Scene scene = size > 0 ? bench::scaled_self_collision(size) : bench::seed_scene(seed);
-  const SimParams& p = scene.params;
+void probe(const std::string& seed, int size, double load, int threads, int steps) {
+  Scene scene = size > 0 ? bench::scaled_self_collision(size) : bench::seed_scene(seed);
   const ClothModel model = build_cloth_model(scene.cloth);
+  if (load > 0) scene.params.ks = ks_for_load(estimate_stability(model, scene.params), scene.params, load);
+  const SimParams& p = scene.params;
+  std::printf("ks %.1f N/m: the fastest mode at %.1f%% of the explicit step's limit (docs/stability.md)\n", p.ks,
+              100.0 * estimate_stability(model, p).load());
   ClothState state = model.initial_state();
   StepWorkspace ws(model);
   ws.threads = threads;
@@ -76,13 +80,16 @@ int main(int argc, char** argv) {
   CLI::App app("clothsim-stage-probe: per-stage minimum over single steps, and springs past 1.1 before Provot");
   std::string seed = "pinned2";
   int size = 0, threads = 1, steps = 1000;
+  double load = 0;
   app.add_option("--scene", seed, "Seed scene (scene/NAME.json) when --size is not given")->capture_default_str();
   app.add_option("--size", size, "Scaled selfCollision N x N instead of a seed scene")->check(CLI::Range(2, 2000));
+  app.add_option("--load", load, "Scale ks so the fastest mode uses this fraction of the stability limit (0: keep ks)")
+      ->check(CLI::Range(0.0, 10.0));
   app.add_option("--threads", threads, "Threads")->capture_default_str()->check(CLI::Range(1, 256));
   app.add_option("--steps", steps, "Single steps timed after the warm-up")->capture_default_str()->check(CLI::Range(1, 1000000));
   CLI11_PARSE(app, argc, argv);
   try {
-    probe(seed, size, threads, steps);
+    probe(seed, size, load, threads, steps);
   } catch (const std::exception& e) {  // a scene that does not load: its file, key and what was wrong
     std::fprintf(stderr, "clothsim-stage-probe: %s\n", e.what());
     return 1;

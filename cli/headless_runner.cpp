@@ -13,6 +13,7 @@
 #include "clothsim/errors.h"
 #include "clothsim/obj_sequence.h"
 #include "clothsim/scene.h"
+#include "clothsim/stability.h"
 #include "clothsim/step.h"
 #include "clothsim/tearing.h"
 
@@ -71,6 +72,9 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
   if (o.export_every < 1) throw Error("--every must be >= 1");
   const long total_frames = frames_to_run(o, scene.params);
   const ClothModel model = build_cloth_model(scene.cloth);
+  // said before stepping: past the limit the run goes on, jittering, held by Provot
+  const std::string warning = stability_warning(estimate_stability(model, scene.params), scene.params);
+  if (!warning.empty()) progress_out << "clothsim: warning: " << o.scene_path.string() << ": " << warning << "\n";
   ClothState state = model.initial_state();
   StepWorkspace ws(model);
   ws.threads = o.threads;

@@ -22,6 +22,7 @@ add_library(clothsim_core
   src/crossings.cpp
   src/motion.cpp
   src/shading.cpp
+  src/stability.cpp
 )
 target_include_directories(clothsim_core PUBLIC include)
 target_link_libraries(clothsim_core

@@ -24,6 +24,7 @@ set(CORE_TESTS
   robust_self_collision_test
   motion_test
   spin_barrier_test
+  stability_test
 )
 # Minutes under the sanitizers: the sanitizer run leaves these out (label slow).
 set(SLOW_TESTS reference_step_test scenes_end_to_end_test robust_self_collision_test)
@@ -40,6 +41,8 @@ foreach(t ${CORE_TESTS})
   gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "${TEST_ENV}" LABELS "${labels}" TIMEOUT 900)
 endforeach()
+# GCC 12 warns inside its own AVX-512 intrinsics where Eigen's eigen solver inlines them
+set_source_files_properties(stability_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 
 add_library(test_support STATIC test_support.cpp reference_step.cpp)
 target_include_directories(test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

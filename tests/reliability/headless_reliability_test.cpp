@@ -132,6 +132,21 @@ TEST_F(HeadlessReliability, ExplodingSceneExitsWithCode3AndNamesTheStep) {
   }
 }
 
+TEST_F(HeadlessReliability, ExplodingSceneIsForeseenBeforeTheFirstStep) {
+  // ks 1e9 at one step per frame: the stability estimate says so up front, with the way out
+  const ProcessResult r = clothsim({"--headless", "-f", data("explode.json").string(), "--frames", "5"}, work);
+  const std::string first = r.err.substr(0, r.err.find('\n'));
+  EXPECT_EQ(first.rfind("clothsim: warning: " + data("explode.json").string() + ": ", 0), 0u) << r.err;
+  EXPECT_NE(first.find("past the explicit step's limit 2.00"), std::string::npos) << first;
+  EXPECT_NE(first.find("simulation_steps >= "), std::string::npos) << first;
+}
+
+TEST_F(HeadlessReliability, StableSceneGivesNoStabilityWarning) {
+  const ProcessResult r = clothsim({"--headless", "-f", data("small.json").string(), "--frames", "5"}, work);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+}
+
 TEST_F(HeadlessReliability, ExplodingSceneStdoutSummaryIsValidJson) {
   const ProcessResult r = clothsim({"--headless", "-f", data("explode.json").string(), "--frames", "50"}, work);
   EXPECT_EQ(r.exit_code, 3);

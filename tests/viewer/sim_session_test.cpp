@@ -84,6 +84,26 @@ TEST(SimSession, SuccessfulLoadReplacesTheScene) {
   EXPECT_EQ(s.state().step_count, 0u);
 }
 
+TEST(SimSession, StabilityFollowsTheEditedParameters) {
+  SimSession s(scene("sphere.json"), std::nullopt, 1);
+  const double seed_load = s.stability().load();
+  EXPECT_NEAR(seed_load, estimate_stability(s.model(), s.params()).load(), 0.0);
+  EXPECT_TRUE(s.stability().stable());
+  s.params().ks *= 100.0;  // omega grows by 10: past the limit
+  EXPECT_NEAR(s.stability().load(), 10.0 * seed_load, 1e-12);
+  EXPECT_FALSE(s.stability().stable());
+  s.params().simulation_steps *= 20;  // dt / 20: half the seed's load
+  EXPECT_NEAR(s.stability().load(), 0.5 * seed_load, 1e-12);
+  // a new grid is worked out afresh even with the same parameters: 10 x 10
+  // masses weigh 25 times the 50 x 50 ones, omega is a fifth
+  const SimParams kept = s.params();
+  const auto coarse = write_temp("clothsim_viewer_coarse.json",
+                                 R"({"cloth": {"width": 1, "height": 1, "num_width_points": 10, "num_height_points": 10}})");
+  ASSERT_EQ(s.try_load(coarse), "");
+  s.params() = kept;
+  EXPECT_NEAR(s.stability().load(), 0.5 * seed_load / 5.0, 1e-12);
+}
+
 TEST(SimSession, SeedOverridesTheScene) {
   SimSession a(scene("selfCollision.json"), 1, 1), b(scene("selfCollision.json"), 2, 1);
   EXPECT_NE(state_hash(a.state()), state_hash(b.state()));

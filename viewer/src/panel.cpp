@@ -202,6 +202,22 @@ void Panel::draw_parameters(SimSession& session) {
     ImGui::PopTextWrapPos();
     ImGui::PopStyleColor();
   }
+  draw_stability(session);
+}
+
+void Panel::draw_stability(SimSession& session) {
+  const StabilityEstimate& e = session.stability();
+  // amber from 90%: just under the limit the cloth is already near the edge (docs/stability.md)
+  const ImVec4 colour = !e.stable()       ? ImVec4(1.0f, 0.4f, 0.4f, 1.0f)
+                        : e.load() >= 0.9 ? ImVec4(1.0f, 0.75f, 0.3f, 1.0f)
+                                          : ImVec4(0.6f, 0.9f, 0.6f, 1.0f);
+  ImGui::TextColored(colour, "Step stability: fastest mode at %.0f%% of the limit", 100.0 * e.load());
+  if (e.stable()) return;
+  ImGui::PushStyleColor(ImGuiCol_Text, colour);
+  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28.0f);
+  ImGui::TextUnformatted(stability_warning(e, session.params()).c_str());
+  ImGui::PopTextWrapPos();
+  ImGui::PopStyleColor();
 }
 
 void Panel::draw_stats(const SimSession& session, bool paused) {

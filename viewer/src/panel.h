@@ -45,6 +45,7 @@ class Panel {
  private:
   void draw_scene_picker(const SimSession& session, PanelRequests& out);
   void draw_parameters(SimSession& session);
+  void draw_stability(SimSession& session);
   void draw_stats(const SimSession& session, bool paused);
   void draw_appearance(Appearance& appearance);
   void draw_capture(const CaptureStatus& capture, PanelRequests& out);

@@ -10,6 +10,7 @@
 #include "clothsim/cloth_model.h"
 #include "clothsim/cloth_state.h"
 #include "clothsim/scene.h"
+#include "clothsim/stability.h"
 #include "clothsim/step.h"
 #include "clothsim_viewer/picking.h"
 
@@ -51,6 +52,9 @@ class SimSession {
   const std::filesystem::path& scene_path() const { return path_; }
   long simulated_frames() const { return simulated_frames_; }
   const Instability& instability() const { return instability_; }
+  // How close the explicit step is to its limit with the parameters as they
+  // are now (docs/stability.md); worked out again only when they change.
+  const StabilityEstimate& stability();
   // --- the mouse, between frames (sim_session_input.cpp, docs/motion.md) ---
   // Pins or frees mass i; restart() and a new scene bring back the scene's pins.
   void set_pinned(int i, bool pin);
@@ -86,6 +90,8 @@ class SimSession {
   std::unique_ptr<StepWorkspace> workspace_;
   long simulated_frames_ = 0;
   Instability instability_;
+  std::optional<SimParams> stability_params_;  // what stability_ was worked out for; empty: stale
+  StabilityEstimate stability_;
   Colliders loaded_colliders_;  // as the scene placed them: restart() undoes the drags
   std::optional<int> grabbed_;
   bool grabbed_was_pinned_ = false;

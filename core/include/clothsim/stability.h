@@ -1,0 +1,37 @@
+#pragma once
+// How close the damped Verlet step is to its stability limit, before stepping
+// (docs/stability.md). An explicit step is stable while dt times the cloth's
+// fastest vibration stays under sqrt(2 (2 - d)), d the damping fraction; past
+// it the fastest modes grow every step and only Provot holds the cloth.
+#include <string>
+
+#include "clothsim/cloth_model.h"
+#include "clothsim/sim_params.h"
+
+namespace clothsim {
+
+struct StabilityEstimate {
+  double spring_omega_dt = 0;  // dt sqrt(ks / m): one spring on one mass
+  // dt sqrt(lambda_max): the cloth's fastest in-plane mode, linearised at rest.
+  // An upper bound for any finite grid (its modes are the infinite lattice's
+  // with springs taken away); 3 spring_omega_dt on a square grid with all three
+  // spring types, 2 sqrt(2) without bending, 2 with structural springs only.
+  double max_omega_dt = 0;
+  double limit = 2;            // sqrt(2 (2 - d)): no mode grows below this
+  bool stable() const { return max_omega_dt < limit; }
+  // Fraction of the limit the fastest mode uses (>= 1: unstable).
+  double load() const { return limit > 0 ? max_omega_dt / limit : 0.0; }
+};
+
+StabilityEstimate estimate_stability(const ClothModel& model, const SimParams& params);
+
+// The ks whose fastest mode uses `load` of the limit (lambda grows with ks).
+double ks_for_load(const StabilityEstimate& estimate, const SimParams& params, double load);
+// The smallest steps per frame whose fastest mode uses at most `load` of the limit.
+int simulation_steps_for_load(const StabilityEstimate& estimate, const SimParams& params, double load);
+
+// Empty when stable; otherwise one line saying what is unstable and the two
+// ways out (a softer ks, more steps per frame), each for 0.9 of the limit.
+std::string stability_warning(const StabilityEstimate& estimate, const SimParams& params);
+
+}  // namespace clothsim
