@@ -1,5 +1,7 @@
-// Google Benchmark of each stage of the step, on selfCollision at 50x50 and
-// 200x200 after 0.25 simulated seconds (the cloth is folding), one thread.
+// Google Benchmark of each stage of the step, on selfCollision at 50x50,
+// 200x200 and 400x400 after 0.25 simulated seconds (the cloth is folding), one
+// thread. 400x400 has ks lowered to 0.9 of the explicit step's limit: with the
+// seed's ks it is past it and jitters (docs/stability.md).
 #include <benchmark/benchmark.h>
 
 #include "bench_scenes.h"
@@ -11,7 +13,8 @@ using namespace clothsim;
 
 struct Fixture {
   explicit Fixture(int n)
-      : scene(n == 50 ? bench::seed_scene("selfCollision") : bench::scaled_self_collision(n)),
+      : scene(n == 50 ? bench::seed_scene("selfCollision")
+                      : bench::within_stability_limit(bench::scaled_self_collision(n), 0.9)),
         model(build_cloth_model(scene.cloth)),
         state(model.initial_state()),
         ws(model) {
@@ -28,8 +31,17 @@ struct Fixture {
 };
 
 Fixture& fixture(int n) {
-  static Fixture small(50), large(200);
-  return n == 50 ? small : large;
+  // each built on first use: the 400x400 warm-up alone takes seconds
+  if (n == 50) {
+    static Fixture small(50);
+    return small;
+  }
+  if (n == 200) {
+    static Fixture medium(200);
+    return medium;
+  }
+  static Fixture large(400);
+  return large;
 }
 
 void BM_SpringForces(benchmark::State& st) {
@@ -92,14 +104,14 @@ void BM_WholeStep(benchmark::State& st) {
   st.SetItemsProcessed(st.iterations() * f.model.particle_count);
 }
 
-BENCHMARK(BM_SpringForces)->Arg(50)->Arg(200);
-BENCHMARK(BM_Verlet)->Arg(50)->Arg(200);
-BENCHMARK(BM_HashBuild)->Arg(50)->Arg(200);
-BENCHMARK(BM_HashRebuildUnchanged)->Arg(50)->Arg(200);
-BENCHMARK(BM_SelfCollision)->Arg(50)->Arg(200);
-BENCHMARK(BM_Colliders)->Arg(50)->Arg(200);
-BENCHMARK(BM_Provot)->Arg(50)->Arg(200);
-BENCHMARK(BM_WholeStep)->Arg(50)->Arg(200);
+BENCHMARK(BM_SpringForces)->Arg(50)->Arg(200)->Arg(400);
+BENCHMARK(BM_Verlet)->Arg(50)->Arg(200)->Arg(400);
+BENCHMARK(BM_HashBuild)->Arg(50)->Arg(200)->Arg(400);
+BENCHMARK(BM_HashRebuildUnchanged)->Arg(50)->Arg(200)->Arg(400);
+BENCHMARK(BM_SelfCollision)->Arg(50)->Arg(200)->Arg(400);
+BENCHMARK(BM_Colliders)->Arg(50)->Arg(200)->Arg(400);
+BENCHMARK(BM_Provot)->Arg(50)->Arg(200)->Arg(400);
+BENCHMARK(BM_WholeStep)->Arg(50)->Arg(200)->Arg(400);
 
 }  // namespace
 

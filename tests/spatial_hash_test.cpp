@@ -168,15 +168,18 @@ TEST(SpatialHash, CrowdedBucketsAreExactlyThoseWithTwoMassesAndTheSharesCoverThe
   SpatialHash hash;
   hash.reserve(n);
   hash.build(pos, box);
-  std::vector<int> want;
+  using Span = std::pair<int, int>;
+  std::vector<Span> want;
   long long pairs_work = 0;
   for (int b = 0; b < hash.bucket_count(); ++b) {
     const int size = hash.bucket_end(b) - hash.bucket_begin(b);
-    if (size >= 2) want.push_back(b), pairs_work += 1LL * size * size;
+    if (size >= 2) want.emplace_back(hash.bucket_begin(b), hash.bucket_end(b)), pairs_work += 1LL * size * size;
   }
   ASSERT_GT(want.size(), 10u);
-  std::vector<int> got(hash.crowded_buckets().begin(), hash.crowded_buckets().begin() + hash.crowded_count());
+  std::vector<Span> got;
+  for (int c = 0; c < hash.crowded_count(); ++c) got.emplace_back(hash.crowded_ranges()[c].begin, hash.crowded_ranges()[c].end);
   std::sort(got.begin(), got.end());
+  std::sort(want.begin(), want.end());
   EXPECT_EQ(got, want);
   // three shares: contiguous, covering every crowded bucket, each with about a third of the work
   int next = 0;
@@ -186,8 +189,7 @@ TEST(SpatialHash, CrowdedBucketsAreExactlyThoseWithTwoMassesAndTheSharesCoverThe
     next = r.end;
     long long work = 0;
     for (int c = r.begin; c < r.end; ++c) {
-      const int b = hash.crowded_buckets()[c];
-      const long long size = hash.bucket_end(b) - hash.bucket_begin(b);
+      const long long size = hash.crowded_ranges()[c].end - hash.crowded_ranges()[c].begin;
       work += size * size;
     }
     EXPECT_NEAR(static_cast<double>(work), pairs_work / 3.0, pairs_work * 0.1) << "part " << p;

@@ -54,7 +54,7 @@ void SpatialHash::reserve(int particle_count) {
   used_count_ = 0;
   for (auto& axis : sorted_position_) axis.assign(particle_count + sorted_padding, 0.0);
   sorted_key_.assign(particle_count + sorted_padding, 0);
-  crowded_.assign(used_.size(), 0);
+  crowded_.assign(used_.size(), Range{0, 0});
   crowded_work_.assign(used_.size() + 1, 0);
   crowded_count_ = 0;
   cursor_.assign(buckets, 0);
@@ -117,7 +117,7 @@ void SpatialHash::place_buckets() {
     bucket_end_[b] = running;
     used_[used_count_++] = b;
     const long long size = running - start;
-    crowded_[crowded_count_] = b;
+    crowded_[crowded_count_] = {start, running};
     crowded_work_[crowded_count_ + 1] = crowded_work_[crowded_count_] + size * size;
     crowded_count_ += size >= 2;  // branch-free append
   }

@@ -459,7 +459,7 @@ void swap_positions(ClothState& state) {
   for (int axis = 0; axis < 3; ++axis) std::swap(state.position[axis], state.last_position[axis]);
 }
 
-// Part 4 over the crowded hash buckets [begin, end) (SpatialHash::crowded_buckets): every pair of masses in one box
+// Part 4 over the crowded hash buckets [begin, end) (SpatialHash::crowded_ranges): every pair of masses in one box
 // closer than 2 * thickness pushes both apart; each free mass then moves by
 // the average of its pushes / simulation_steps. All pushes of a bucket are
 // computed before any is applied (Jacobi), and boxes never share masses, so
@@ -482,8 +482,7 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
   const double steps = params.simulation_steps;
   const double min_dist2 = min_dist * min_dist;
   for (int c = buckets.begin; c < buckets.end; ++c) {
-    const int b = hash.crowded_buckets()[c];
-    const int first = hash.bucket_begin(b), last = hash.bucket_end(b);
+    const auto [first, last] = hash.crowded_ranges()[c];
     // most buckets touch nobody: one branch-free vector scan of all their pairs says so
     LaneBits any_contact = {};
     for (int e = first; e < last; ++e)

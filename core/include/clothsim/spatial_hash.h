@@ -43,15 +43,18 @@ class SpatialHash {
   // boxes: compare sorted_key().
   int bucket_begin(int b) const { return bucket_begin_[b]; }
   int bucket_end(int b) const { return bucket_end_[b]; }
-  // The buckets holding two masses or more (the only ones with pairs to test),
-  // crowded_buckets()[0 .. crowded_count()), in their order in entries().
-  const std::vector<int>& crowded_buckets() const { return crowded_; }
-  int crowded_count() const { return crowded_count_; }
-  // Part `part` of `parts` of the crowded buckets, [begin, end) into
-  // crowded_buckets(), cut so that each part has about as many pairs to test.
   struct Range {
     int begin, end;
   };
+  // The buckets holding two masses or more (the only ones with pairs to test),
+  // as their ranges of entries(), crowded_ranges()[0 .. crowded_count()), in
+  // their order in entries(). Ranges, not bucket numbers: at 400 x 400 the
+  // per-bucket tables are megabytes, and looking a bucket up in them missed
+  // the cache for every crowded bucket.
+  const std::vector<Range>& crowded_ranges() const { return crowded_; }
+  int crowded_count() const { return crowded_count_; }
+  // Part `part` of `parts` of the crowded buckets, [begin, end) into
+  // crowded_ranges(), cut so that each part has about as many pairs to test.
   Range crowded_share(int part, int parts) const;
   const std::vector<int>& entries() const { return entries_; }
   // The positions at build time in entries() order, so a bucket's masses are
@@ -93,7 +96,7 @@ class SpatialHash {
   std::vector<int> entries_;        // masses grouped by bucket
   Coords sorted_position_;          // positions in entries_ order
   std::vector<CellKey> sorted_key_; // keys in entries_ order
-  std::vector<int> crowded_;        // buckets with >= 2 masses, first crowded_count_ used
+  std::vector<Range> crowded_;      // entries of the buckets with >= 2 masses, first crowded_count_ used
   std::vector<long long> crowded_work_;  // [k] = sum of size^2 of crowded buckets before k
   int crowded_count_ = 0;
   void count_buckets();
