@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "clothsim/cloth_metrics.h"
 #include "clothsim/step.h"
 
@@ -53,6 +55,43 @@ TEST(Provot, EnforcedOnEverySpringOfAStretchedCloth) {
   const double len = (s.get(model.spring_a[last]) - s.get(model.spring_b[last])).norm();
   EXPECT_LE(len, 1.1 * model.spring_rest_length[last] + 1e-12);
   EXPECT_LT(max_stretch(model, s), 1.3);
+}
+
+TEST(Provot, TwoThreadsGiveTheOneThreadBitsOnAStretchedCloth) {
+  // Every spring 1.3x its rest length, jittered: Provot corrects nearly all of
+  // them, across the seam between the two threads' masses too, where each
+  // correction depends on the ones before it (a parallel Provot must keep
+  // that order: docs/performance.md, session 5).
+  ClothSpec spec;
+  spec.num_width_points = spec.num_height_points = 40;  // 1,600 masses: the threaded path
+  spec.pinned = {{0, 0}, {39, 0}};
+  const ClothModel model = build_cloth_model(spec);
+  ClothState stretched = model.initial_state();
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> jitter(-0.002, 0.002);
+  for (int i = 0; i < model.particle_count; ++i) {
+    const Vec3 p = 1.3 * model.rest_position[i] + Vec3(jitter(rng), jitter(rng), jitter(rng));
+    for (int axis = 0; axis < 3; ++axis) stretched.position[axis][i] = stretched.last_position[axis][i] = p[axis];
+  }
+  SimParams params;
+  params.self_collision = SelfCollisionMode::off;
+  const Colliders none;
+  ClothState one = stretched, two = stretched;
+  StepWorkspace ws_one(model), ws_two(model);
+  ws_one.threads = 1;
+  ws_two.threads = 2;
+  for (int k = 0; k < 3; ++k) {
+    step(model, none, params, one, ws_one);
+    step(model, none, params, two, ws_two);
+  }
+  EXPECT_TRUE(one == two);
+  // the first step's Provot had nearly every spring to correct
+  std::size_t over = 0;
+  for (std::size_t k = 0; k < model.spring_count(); ++k) {
+    const double len = (stretched.get(model.spring_a[k]) - stretched.get(model.spring_b[k])).norm();
+    over += len > 1.1 * model.spring_rest_length[k];
+  }
+  EXPECT_GT(over, model.spring_count() * 95 / 100);
 }
 
 }  // namespace
