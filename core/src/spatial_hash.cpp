@@ -31,6 +31,17 @@ inline std::uint64_t mix(std::uint64_t key) {
   return key;
 }
 
+// The bucket of a box: boxes in one 2 x 2 x 2 block share a run of eight
+// neighbouring buckets (their low coordinate bits pick which), and blocks are
+// scattered by mix(). Masses next to each other in the grid then hit the
+// bucket tables a cache line at a time instead of at random.
+constexpr CellKey low_bits = CellKey{1} | (CellKey{1} << bits_per_axis) | (CellKey{1} << (2 * bits_per_axis));
+inline std::uint32_t bucket_of(CellKey key, std::uint32_t mask) {
+  const auto local = static_cast<std::uint32_t>((key & 1) | ((key >> (bits_per_axis - 1)) & 2) |
+                                                ((key >> (2 * bits_per_axis - 2)) & 4));
+  return ((static_cast<std::uint32_t>(mix(key & ~low_bits)) << 3) | local) & mask;
+}
+
 }  // namespace
 
 CellKey cell_key(double x, double y, double z, const Vec3& box_size) {
@@ -38,7 +49,7 @@ CellKey cell_key(double x, double y, double z, const Vec3& box_size) {
          (axis_bits(z, box_size.z()) << (2 * bits_per_axis));
 }
 
-std::uint32_t SpatialHash::bucket(CellKey key) const { return static_cast<std::uint32_t>(mix(key)) & mask_; }
+std::uint32_t SpatialHash::bucket(CellKey key) const { return bucket_of(key, mask_); }
 
 void SpatialHash::reserve(int particle_count) {
   // At least as many buckets as masses: a box holds about nine masses of a
@@ -76,7 +87,7 @@ int keys_and_buckets(const double* __restrict x, const double* __restrict y, con
     changed += k != key[i];
     key[i] = k;
   }
-  for (int i = begin; i < end; ++i) bucket[i] = static_cast<std::uint32_t>(mix(key[i])) & mask;
+  for (int i = begin; i < end; ++i) bucket[i] = bucket_of(key[i], mask);
   return changed;
 }
 
