@@ -503,12 +503,15 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
         }
       }
     }
+    // px[e] is mass i's position now (sorted this step, one bucket per mass,
+    // nothing moved it since): the pushed position is written without reading
+    // state.position back, a cache miss per coordinate on a large cloth
     for (int e = first; e < last; ++e) {
       const int i = entries[e];
       if (count[e] == 0 || model.pinned[i]) continue;
-      state.position[0][i] += sx[e] / count[e] / steps;
-      state.position[1][i] += sy[e] / count[e] / steps;
-      state.position[2][i] += sz[e] / count[e] / steps;
+      state.position[0][i] = px[e] + sx[e] / count[e] / steps;
+      state.position[1][i] = py[e] + sy[e] / count[e] / steps;
+      state.position[2][i] = pz[e] + sz[e] / count[e] / steps;
     }
   }
 }
