@@ -17,8 +17,9 @@ inline std::uint64_t axis_bits(double coord, double box) {
   double cell = std::floor(coord / box);
   cell = cell == cell ? cell : 0.0;
   cell = std::min(std::max(cell, -double(axis_limit)), double(axis_limit));
-  const std::int32_t c = static_cast<std::int32_t>(cell) + static_cast<std::int32_t>(axis_limit + 1);
-  return static_cast<std::uint32_t>(c);  // 1 .. 2^21 - 1
+  // straight to 64 bits (one conversion per lane with AVX-512DQ; through 32
+  // bits the vectorised loop widened and shuffled every lane)
+  return static_cast<std::uint64_t>(static_cast<std::int64_t>(cell) + (axis_limit + 1));  // 1 .. 2^21 - 1
 }
 
 // splitmix64 finaliser: neighbouring boxes land in unrelated buckets.
