@@ -644,7 +644,11 @@ Vec3 self_collision_push(const Vec3& pi, const Vec3& pj, double thickness) {
   return d * push_scale(d.squaredNorm(), 2.0 * thickness);
 }
 
-void provot_correct(Vec3& pa, bool a_pinned, Vec3& pb, bool b_pinned, double rest_length) {
+namespace {
+
+// provot_correct()'s body, inlined into the Provot sweep (a call per correction showed in its profile).
+[[gnu::always_inline]] inline void correct_spring(Vec3& pa, bool a_pinned, Vec3& pb, bool b_pinned,
+                                                  double rest_length) {
   const double max_len = 1.1 * rest_length;
   const Vec3 ab = pb - pa;
   const double len2 = ab.squaredNorm();
@@ -659,6 +663,12 @@ void provot_correct(Vec3& pa, bool a_pinned, Vec3& pb, bool b_pinned, double res
     pa += 0.5 * excess;
     pb -= 0.5 * excess;
   }
+}
+
+}  // namespace
+
+void provot_correct(Vec3& pa, bool a_pinned, Vec3& pb, bool b_pinned, double rest_length) {
+  correct_spring(pa, a_pinned, pb, b_pinned, rest_length);
 }
 
 void enforce_provot(const ClothModel& model, ClothState& state) {
@@ -689,10 +699,10 @@ void enforce_provot(const ClothModel& model, ClothState& state) {
         for (int a = g; a < g_end; ++a) {
           if (!over_limit(x, y, z, off, rest, alive, a)) continue;
           const int b = static_cast<int>(a - off);
-          Vec3 pa = state.get(a), pb = state.get(b);
-          provot_correct(pa, model.pinned[a], pb, model.pinned[b], rest[a]);
-          state.set(a, pa);
-          state.set(b, pb);
+          Vec3 pa(x[a], y[a], z[a]), pb(x[b], y[b], z[b]);
+          correct_spring(pa, model.pinned[a], pb, model.pinned[b], rest[a]);
+          x[a] = pa.x(), y[a] = pa.y(), z[a] = pa.z();
+          x[b] = pb.x(), y[b] = pb.y(), z[b] = pb.z();
         }
       }
     }
