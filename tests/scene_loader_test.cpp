@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
+#include <malloc.h>
 
 #include <fstream>
 
 #include "clothsim/errors.h"
 #include "clothsim/scene.h"
+#include "clothsim/step.h"
 #include "test_support.h"
 
 namespace clothsim {
@@ -91,6 +93,30 @@ TEST(SceneLoader, ArraysOfCollidersAndSimulationKeys) {
   EXPECT_EQ(s.params.gravity, Vec3(0, -1, 0));
   EXPECT_EQ(s.cloth.seed, 42u);
   EXPECT_EQ(s.params.self_collision, SelfCollisionMode::off);
+}
+
+// Bytes in use on the heap (glibc): small blocks plus mmapped ones.
+std::size_t heap_in_use() {
+  const struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;
+}
+
+TEST(SceneLoader, MemoryEstimateCoversWhatAGridAllocates) {
+  // the loader refuses grids by this estimate before allocating: it must not
+  // fall short of what model, state and workspace really take, nor overstate it
+  for (int n : {60, 150}) {
+    const std::size_t before = heap_in_use();
+    ClothSpec spec;
+    spec.num_width_points = spec.num_height_points = n;
+    const ClothModel model = build_cloth_model(spec);
+    const ClothState state = model.initial_state();
+    const StepWorkspace ws(model);
+    const double used = static_cast<double>(heap_in_use() - before);
+    if (used <= 0) GTEST_SKIP() << "this allocator (a sanitizer's) does not report through mallinfo2";
+    const double estimate = estimated_memory_bytes(double(n) * n);
+    EXPECT_GE(estimate, used) << n << " x " << n;
+    EXPECT_LE(estimate, 1.1 * used) << n << " x " << n;
+  }
 }
 
 TEST(SceneLoaderErrors, UnknownKeys) {
@@ -208,7 +234,7 @@ TEST(SceneLoaderErrors, BadShadingValues) {
 
 TEST(SceneLoaderErrors, GridTooLargeForMemoryIsRefusedWithTheEstimate) {
   expect_error(R"({"cloth": {"width": 1, "height": 1, "num_width_points": 100000, "num_height_points": 100000}})",
-               "cloth.num_width_points", "a 100000 x 100000 grid needs about 5215.4 GiB, more than the limit of 2.0 GiB");
+               "cloth.num_width_points", "a 100000 x 100000 grid needs about 8195.6 GiB, more than the limit of 2.0 GiB");
 }
 
 TEST(SceneLoaderErrors, MalformedJson) {

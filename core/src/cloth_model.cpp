@@ -70,6 +70,14 @@ void place_masses(const ClothSpec& spec, ClothModel& m) {
 
 void build_springs(ClothModel& m) {
   const int n = m.num_width_points, rows = m.num_height_points;
+  // the flat list's exact length, so it holds no spare capacity (up to 2x)
+  std::size_t springs = 0;
+  for (const FamilyShape& shape : family_shapes)
+    springs += static_cast<std::size_t>(std::max(0, n - std::abs(shape.dx))) * std::max(0, rows - std::abs(shape.dy));
+  m.spring_a.reserve(springs);
+  m.spring_b.reserve(springs);
+  m.spring_rest_length.reserve(springs);
+  m.spring_type.reserve(springs);
   for (int f = 0; f < spring_family_count; ++f) {
     SpringFamily& fam = m.spring_families[f];
     fam.type = family_shapes[f].type;
@@ -104,6 +112,8 @@ void build_springs(ClothModel& m) {
 }
 
 void build_triangles(ClothModel& m) {
+  m.triangles.reserve(2 * static_cast<std::size_t>(std::max(0, m.num_width_points - 1)) *
+                      std::max(0, m.num_height_points - 1));
   for (int y = 0; y + 1 < m.num_height_points; ++y) {
     for (int x = 0; x + 1 < m.num_width_points; ++x) {
       const int p00 = m.index(x, y), p10 = m.index(x + 1, y);

@@ -22,10 +22,12 @@ SceneError::SceneError(std::string file, std::string json_path, std::string mess
       message_(std::move(message)) {}
 
 double estimated_memory_bytes(double particles) {
-  // state 96 (positions and the six spring masks) + model ~270 (rest
-  // positions, uv, flags, six spring families and the flat spring list,
-  // triangles) + workspace ~190 (family forces, corrections, hash), rounded up.
-  constexpr double bytes_per_particle = 560.0;
+  // Measured on the heap for 10 x 10 to 400 x 400 (scene_loader_test holds
+  // it): model 278-296 (rest positions, uv, flags, six spring families and
+  // the flat spring list, triangles) + state 72-74 (positions, spring masks)
+  // + workspace 446-480 (family forces, wind, pushes, the point hash and the
+  // robust mode's hash) = 811-832 bytes per mass, rounded up.
+  constexpr double bytes_per_particle = 880.0;
   return particles * bytes_per_particle;
 }
 

@@ -200,7 +200,7 @@ def main():
                "only as a decimal too large for a double (`1e999`); every number is still checked "
                "with `std::isfinite`.\n")
     out.append("The memory estimate is `estimated_memory_bytes()` in `core/include/clothsim/scene.h` "
-               "(560 bytes per mass for model, state and workspace); grids above 2 GiB are refused "
+               "(880 bytes per mass for model, state and workspace, as measured on the heap); grids above 2 GiB are refused "
                "before anything is allocated.\n")
     out.append("## Output files and options\n")
     out.append("Every file is written to `NAME.tmp` and renamed over `NAME` when complete, so an "
