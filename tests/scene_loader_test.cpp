@@ -111,7 +111,7 @@ TEST(SceneLoader, MemoryEstimateCoversWhatAGridAllocates) {
     const ClothModel model = build_cloth_model(spec);
     const ClothState state = model.initial_state();
     const StepWorkspace ws(model);
-    const double used = static_cast<double>(heap_in_use() - before);
+    const double used = static_cast<double>(heap_in_use()) - static_cast<double>(before);
     if (used <= 0) GTEST_SKIP() << "this allocator (a sanitizer's) does not report through mallinfo2";
     const double estimate = estimated_memory_bytes(double(n) * n);
     EXPECT_GE(estimate, used) << n << " x " << n;
