@@ -119,7 +119,7 @@ TEST(SpatialHash, RebuildWithTheSameBoxesRefreshesPositionsOnly) {
   SpatialHash hash;
   hash.reserve(n);
   EXPECT_EQ(hash.compute_keys(pos, box, 0, n), n);  // all new (no build yet)
-  hash.sort(pos, n);
+  hash.sort(pos);
   const std::vector<int> entries = hash.entries();
   // nudge every mass toward the centre of its box: same boxes, new positions
   for (int axis = 0; axis < 3; ++axis)
@@ -128,14 +128,14 @@ TEST(SpatialHash, RebuildWithTheSameBoxesRefreshesPositionsOnly) {
       pos[axis][i] = 0.5 * pos[axis][i] + 0.5 * (cell + 0.5) * size;
     }
   EXPECT_EQ(hash.compute_keys(pos, box, 0, n / 2) + hash.compute_keys(pos, box, n / 2, n), 0);
-  hash.sort(pos, 0);
+  hash.sort(pos);
   EXPECT_EQ(hash.entries(), entries);
   for (int e = 0; e < n; ++e)
     for (int axis = 0; axis < 3; ++axis) EXPECT_EQ(hash.sorted_position()[axis][e], pos[axis][hash.entries()[e]]);
   // mass 0 into a box of its own, far away: sorted again, in a bucket by itself
   pos[0][0] = 5.0;
   EXPECT_EQ(hash.compute_keys(pos, box, 0, n), 1);
-  hash.sort(pos, 1);
+  hash.sort(pos);
   int listed = 0;
   hash.for_each_entry_in_box(cell_key(pos[0][0], pos[1][0], pos[2][0], box), [&](int e) {
     EXPECT_EQ(hash.entries()[e], 0);
@@ -143,6 +143,31 @@ TEST(SpatialHash, RebuildWithTheSameBoxesRefreshesPositionsOnly) {
     ++listed;
   });
   EXPECT_EQ(listed, 1);
+}
+
+TEST(SpatialHash, ChangesCountedByEveryKeyPassSinceTheLastSortMakeItSort) {
+  // keys computed twice before one sort: the second pass finds nothing new,
+  // but the first moved a mass, so the sort must not keep the old buckets
+  const int n = 601;
+  Coords pos = random_positions(n, 17);
+  SpatialHash hash;
+  hash.reserve(n);
+  hash.build(pos, box);
+  pos[0][0] = 5.0;
+  EXPECT_EQ(hash.compute_keys(pos, box, 0, n), 1);
+  EXPECT_EQ(hash.compute_keys(pos, box, 0, n), 0);
+  hash.sort(pos);
+  int listed = 0;
+  hash.for_each_entry_in_box(cell_key(pos[0][0], pos[1][0], pos[2][0], box), [&](int e) {
+    EXPECT_EQ(hash.entries()[e], 0);
+    ++listed;
+  });
+  EXPECT_EQ(listed, 1);
+  // and the count starts again: a sort with no change since keeps the buckets
+  const std::vector<int> entries = hash.entries();
+  EXPECT_EQ(hash.compute_keys(pos, box, 0, n), 0);
+  hash.sort(pos);
+  EXPECT_EQ(hash.entries(), entries);
 }
 
 TEST(SpatialHash, RebuildingEmptiesTheBucketsOfTheLastBuild) {

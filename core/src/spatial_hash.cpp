@@ -70,6 +70,7 @@ void SpatialHash::reserve(int particle_count) {
   crowded_work_.assign(used_.size() + 1, 0);
   crowded_count_ = 0;
   cursor_.assign(buckets, 0);
+  boxes_changed_.store(0, std::memory_order_relaxed);
   sorted_ = false;
   first_used_.assign(particle_count, 0);
   first_used_count_ = 0;
@@ -95,8 +96,10 @@ int keys_and_buckets(const double* __restrict x, const double* __restrict y, con
 }  // namespace
 
 int SpatialHash::compute_keys(const Coords& position, const Vec3& box_size, int begin, int end) {
-  return keys_and_buckets(position[0].data(), position[1].data(), position[2].data(), box_size.x(), box_size.y(),
-                          box_size.z(), mask_, key_.data(), bucket_of_.data(), begin, end);
+  const int changed = keys_and_buckets(position[0].data(), position[1].data(), position[2].data(), box_size.x(),
+                                       box_size.y(), box_size.z(), mask_, key_.data(), bucket_of_.data(), begin, end);
+  boxes_changed_.fetch_add(changed, std::memory_order_relaxed);  // sort() runs after a barrier or on this thread
+  return changed;
 }
 
 void SpatialHash::count_buckets() {
@@ -163,7 +166,8 @@ void SpatialHash::scatter(const Coords& position) {
   }
 }
 
-void SpatialHash::sort(const Coords& position, int boxes_changed) {
+void SpatialHash::sort(const Coords& position) {
+  const int boxes_changed = boxes_changed_.exchange(0, std::memory_order_relaxed);
   if (boxes_changed == 0 && sorted_) {  // the same masses in the same buckets: only the positions move
     const int* entries = entries_.data();
     for (int axis = 0; axis < 3; ++axis) {
@@ -180,7 +184,8 @@ void SpatialHash::sort(const Coords& position, int boxes_changed) {
 }
 
 void SpatialHash::build(const Coords& position, const Vec3& box_size) {
-  sort(position, compute_keys(position, box_size, 0, static_cast<int>(key_.size())));
+  compute_keys(position, box_size, 0, static_cast<int>(key_.size()));
+  sort(position);
 }
 
 }  // namespace clothsim

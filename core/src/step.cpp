@@ -750,7 +750,6 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
   // while the others wait: the time since the previous booking.
   Clock::time_point mark = Clock::now();
   double interleaved_force_time = 0.0;  // thread 0's, booked as forces rather than integrate
-  std::atomic<int> boxes_changed = 0;   // masses that changed hash box this step, all threads
 #pragma omp parallel num_threads(threads)
   {
 #pragma omp single
@@ -795,10 +794,8 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
         // boxes and buckets in parallel; the counting sort on the last thread
         // to arrive: split, its threads write next to each other in every
         // bucket, and it took 3x as long on two threads as on one
-        boxes_changed += ws.hash.compute_keys(state.position, box, mine.begin, mine.end);
-        barrier.wait([&] {
-          ws.hash.sort(state.position, boxes_changed.exchange(0));
-        });
+        ws.hash.compute_keys(state.position, box, mine.begin, mine.end);
+        barrier.wait([&] { ws.hash.sort(state.position); });
         const SpatialHash::Range crowded = ws.hash.crowded_share(t, team);
         self_collide_buckets(model, params, state, ws, {crowded.begin, crowded.end});
         sync(prof.self_collision, [&] {

@@ -2,6 +2,7 @@
 // Spatial hash of Part 4: space cut into boxes of size w x h x t; masses in
 // the same box are collision candidates. Built by counting sort into flat
 // arrays (bucket ranges / entries) that are allocated once and reused.
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -25,16 +26,17 @@ class SpatialHash {
   // Building is a counting sort in two phases:
   //   compute_keys  the box and bucket of masses [begin, end) (threads may
   //                 share it, by range); returns how many of them changed box
+  //                 and adds that to the hash's own count
   //   sort          counts, places and scatters every mass into its bucket (one
-  //                 thread), given the sum of what compute_keys returned since
-  //                 the last sort: when no mass changed box (a resting cloth)
-  //                 the buckets stay and only the sorted positions are refreshed
+  //                 thread, after every range's compute_keys): when no mass
+  //                 changed box since the last sort (a resting cloth) the
+  //                 buckets stay and only the sorted positions are refreshed
   // build() runs both on one thread. Only used buckets are visited after
   // counting (a few hundred of 4096 at 50 x 50), so the buckets lie in
   // entries() in the order they were first used, not by index: each bucket
   // is independent, so nothing depends on it.
   int compute_keys(const Coords& position, const Vec3& box_size, int begin, int end);
-  void sort(const Coords& position, int boxes_changed);
+  void sort(const Coords& position);
   void build(const Coords& position, const Vec3& box_size);
 
   int bucket_count() const { return static_cast<int>(mask_) + 1; }
@@ -105,6 +107,7 @@ class SpatialHash {
   std::vector<int> cursor_;      // per bucket: count, then write cursor (0 where unused)
   std::vector<int> first_used_;  // the buckets used, in the order of their first mass, first_used_count_ of them
   int first_used_count_ = 0;
+  std::atomic<int> boxes_changed_{0};  // masses that changed box since the last sort, every range
   bool sorted_ = false;          // a sort has placed every mass (since reserve)
 };
 
