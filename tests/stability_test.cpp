@@ -70,6 +70,22 @@ TEST(Stability, SeedMaterialAt400x400IsPastTheLimit) {
       << warning;
 }
 
+TEST(Stability, TheTwoPartsGiveTheWholeEstimate) {
+  // the lattice's mode per unit stiffness, kept, then rescaled by other parameters
+  const ClothModel model = build_cloth_model(square_cloth(30));
+  SimParams params;
+  const double unit = fastest_mode_per_stiffness(model, params);
+  EXPECT_NEAR(unit, 81.0 / 8.0, 1e-12);
+  params.ks = 1234.5;
+  params.density = 80.0;
+  params.damping = 0.7;
+  params.simulation_steps = 17;
+  const StabilityEstimate whole = estimate_stability(model, params), parts = estimate_stability(model, params, unit);
+  EXPECT_EQ(parts.max_omega_dt, whole.max_omega_dt);
+  EXPECT_EQ(parts.spring_omega_dt, whole.spring_omega_dt);
+  EXPECT_EQ(parts.limit, whole.limit);
+}
+
 TEST(Stability, TheWaysOutReachTheLoadAskedFor) {
   const ClothModel model = build_cloth_model(square_cloth(400));
   SimParams params;

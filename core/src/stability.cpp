@@ -59,7 +59,7 @@ double max_unit_eigenvalue(const Direction* dirs, int count) {
 
 }  // namespace
 
-StabilityEstimate estimate_stability(const ClothModel& model, const SimParams& params) {
+double fastest_mode_per_stiffness(const ClothModel& model, const SimParams& params) {
   const int n = model.num_width_points, rows = model.num_height_points;
   const double step_u = n > 1 ? model.width / (n - 1) : 0.0;
   const double step_v = rows > 1 ? model.height / (rows - 1) : 0.0;
@@ -71,13 +71,20 @@ StabilityEstimate estimate_stability(const ClothModel& model, const SimParams& p
     const double len = std::hypot(x, y);
     dirs[count++] = {x / len, y / len, fam.dx, fam.dy};
   }
-  const double dt = params.dt();
-  const double omega_per_root_lambda = std::sqrt(params.ks / model.point_mass(params));
+  return max_unit_eigenvalue(dirs, count);
+}
+
+StabilityEstimate estimate_stability(const ClothModel& model, const SimParams& params,
+                                     double fastest_mode_per_stiffness) {
   StabilityEstimate e;
-  e.spring_omega_dt = dt * omega_per_root_lambda;
-  e.max_omega_dt = e.spring_omega_dt * std::sqrt(max_unit_eigenvalue(dirs, count));
+  e.spring_omega_dt = params.dt() * std::sqrt(params.ks / model.point_mass(params));
+  e.max_omega_dt = e.spring_omega_dt * std::sqrt(fastest_mode_per_stiffness);
   e.limit = std::sqrt(2.0 * (2.0 - params.damping / 100.0));
   return e;
+}
+
+StabilityEstimate estimate_stability(const ClothModel& model, const SimParams& params) {
+  return estimate_stability(model, params, fastest_mode_per_stiffness(model, params));
 }
 
 double ks_for_load(const StabilityEstimate& estimate, const SimParams& params, double load) {

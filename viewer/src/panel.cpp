@@ -206,7 +206,7 @@ void Panel::draw_parameters(SimSession& session) {
 }
 
 void Panel::draw_stability(SimSession& session) {
-  const StabilityEstimate& e = session.stability();
+  const StabilityEstimate e = session.stability();
   // amber from 90%: just under the limit the cloth is already near the edge (docs/stability.md)
   const ImVec4 colour = !e.stable()       ? ImVec4(1.0f, 0.4f, 0.4f, 1.0f)
                         : e.load() >= 0.9 ? ImVec4(1.0f, 0.75f, 0.3f, 1.0f)

@@ -8,14 +8,6 @@
 namespace clothsim {
 namespace {
 constexpr double stats_window_seconds = 0.5;
-
-// The parameters the stability estimate depends on are the same.
-bool same_stability_inputs(const SimParams& a, const SimParams& b) {
-  return a.ks == b.ks && a.density == b.density && a.damping == b.damping &&
-         a.frames_per_sec == b.frames_per_sec && a.simulation_steps == b.simulation_steps &&
-         a.enable_structural == b.enable_structural && a.enable_shearing == b.enable_shearing &&
-         a.enable_bending == b.enable_bending;
-}
 }  // namespace
 
 SimSession::SimSession(const std::filesystem::path& path, std::optional<std::uint64_t> seed, int threads)
@@ -36,7 +28,7 @@ void SimSession::build(Scene scene, const std::filesystem::path& path) {
   model_ = std::move(model);
   workspace_ = std::move(workspace);
   path_ = path;
-  stability_params_.reset();
+  fastest_mode_types_.reset();
   scene_changed = true;
   restart();
 }
@@ -54,12 +46,14 @@ std::string SimSession::try_load(const std::filesystem::path& path) {
   }
 }
 
-const StabilityEstimate& SimSession::stability() {
-  if (!stability_params_ || !same_stability_inputs(*stability_params_, scene_.params)) {
-    stability_ = estimate_stability(model_, scene_.params);
-    stability_params_ = scene_.params;
+StabilityEstimate SimSession::stability() {
+  const SimParams& p = scene_.params;
+  const std::array<bool, spring_type_count> types{p.enable_structural, p.enable_shearing, p.enable_bending};
+  if (fastest_mode_types_ != types) {
+    fastest_mode_ = fastest_mode_per_stiffness(model_, p);
+    fastest_mode_types_ = types;
   }
-  return stability_;
+  return estimate_stability(model_, p, fastest_mode_);
 }
 
 void SimSession::restart() {

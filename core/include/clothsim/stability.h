@@ -24,6 +24,13 @@ struct StabilityEstimate {
 };
 
 StabilityEstimate estimate_stability(const ClothModel& model, const SimParams& params);
+// The same in two parts: the lattice's fastest mode per unit ks / m, which
+// depends only on the grid and the enabled spring types (the costly part, a
+// scan of plane waves: milliseconds), then the cheap scaling by ks, mass, dt
+// and damping. The viewer keeps the first while the sliders move.
+double fastest_mode_per_stiffness(const ClothModel& model, const SimParams& params);
+StabilityEstimate estimate_stability(const ClothModel& model, const SimParams& params,
+                                     double fastest_mode_per_stiffness);
 
 // The ks whose fastest mode uses `load` of the limit (lambda grows with ks).
 double ks_for_load(const StabilityEstimate& estimate, const SimParams& params, double load);

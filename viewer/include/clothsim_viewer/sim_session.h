@@ -1,6 +1,7 @@
 #pragma once
 // The simulation the viewer shows: scene, model, state and workspace, plus the
 // frame timing behind the stats line. No GL: tested without a window.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -53,8 +54,9 @@ class SimSession {
   long simulated_frames() const { return simulated_frames_; }
   const Instability& instability() const { return instability_; }
   // How close the explicit step is to its limit with the parameters as they
-  // are now (docs/stability.md); worked out again only when they change.
-  const StabilityEstimate& stability();
+  // are now (docs/stability.md). The costly part, the lattice's fastest mode,
+  // is worked out again only when the scene or the enabled spring types change.
+  StabilityEstimate stability();
   // --- the mouse, between frames (sim_session_input.cpp, docs/motion.md) ---
   // Pins or frees mass i; restart() and a new scene bring back the scene's pins.
   void set_pinned(int i, bool pin);
@@ -90,8 +92,9 @@ class SimSession {
   std::unique_ptr<StepWorkspace> workspace_;
   long simulated_frames_ = 0;
   Instability instability_;
-  std::optional<SimParams> stability_params_;  // what stability_ was worked out for; empty: stale
-  StabilityEstimate stability_;
+  // the lattice's fastest mode per unit ks / m, for the spring types in the key; empty: stale
+  std::optional<std::array<bool, spring_type_count>> fastest_mode_types_;
+  double fastest_mode_ = 0;
   Colliders loaded_colliders_;  // as the scene placed them: restart() undoes the drags
   std::optional<int> grabbed_;
   bool grabbed_was_pinned_ = false;
