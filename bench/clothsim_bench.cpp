@@ -83,7 +83,6 @@ int main(int argc, char** argv) {
   int repeats = 5;
   double chunk = 0.4;
   bool small_only = false;
-  const double stable_load = 0.9;  // the margin the stability warning advises
   app.add_option("--json", json_path, "Also write the results as JSON to this file");
   app.add_option("--threads", thread_counts, "Thread counts to measure (default 1 2)");
   app.add_option("--sizes", sizes, "Scaled selfCollision sizes N (N x N) to measure (default 200 400)");
@@ -107,7 +106,7 @@ int main(int argc, char** argv) {
       rows.push_back({name, as_defined});
       // past the explicit limit the row times Provot holding a jittering cloth:
       // also time the stiffest material the step keeps stable (docs/stability.md)
-      const Scene stable = bench::within_stability_limit(as_defined, stable_load);
+      const Scene stable = bench::within_stability_limit(as_defined, advised_stability_load);
       if (stable.params.ks < as_defined.params.ks)
         rows.push_back({name + " ks " + std::to_string(static_cast<int>(stable.params.ks)), stable});
     }

@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_scenes.h"
+#include "clothsim/stability.h"
 #include "clothsim/step.h"
 
 namespace {
@@ -14,7 +15,7 @@ using namespace clothsim;
 struct Fixture {
   explicit Fixture(int n)
       : scene(n == 50 ? bench::seed_scene("selfCollision")
-                      : bench::within_stability_limit(bench::scaled_self_collision(n), 0.9)),
+                      : bench::within_stability_limit(bench::scaled_self_collision(n), advised_stability_load)),
         model(build_cloth_model(scene.cloth)),
         state(model.initial_state()),
         ws(model) {

@@ -100,7 +100,7 @@ int simulation_steps_for_load(const StabilityEstimate& estimate, const SimParams
 
 std::string stability_warning(const StabilityEstimate& estimate, const SimParams& params) {
   if (estimate.stable()) return {};
-  const double load = 0.9;
+  const double load = advised_stability_load;
   char text[512];
   std::snprintf(text, sizeof text,
                 "the fastest vibration's omega dt is %.2f, past the explicit step's limit %.2f "

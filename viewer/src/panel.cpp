@@ -5,11 +5,26 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <string>
 #include <system_error>
 
 #include "clothsim/errors.h"
 
 namespace clothsim {
+namespace {
+
+const ImVec4 error_colour(1.0f, 0.4f, 0.4f, 1.0f);
+
+// A message in `colour`, wrapped at `wrap_x` (0: the panel's width).
+void wrapped_text(const ImVec4& colour, const std::string& text, float wrap_x = 0.0f) {
+  ImGui::PushStyleColor(ImGuiCol_Text, colour);
+  ImGui::PushTextWrapPos(wrap_x);
+  ImGui::TextUnformatted(text.c_str());
+  ImGui::PopTextWrapPos();
+  ImGui::PopStyleColor();
+}
+
+}  // namespace
 
 std::vector<std::filesystem::path> list_scene_files(const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> out;
@@ -112,11 +127,7 @@ void Panel::draw_scene_picker(const SimSession& session, PanelRequests& out) {
   }
   ImGui::TextDisabled("or drop a scene .json onto the window; H hides this panel");
   if (!error_.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextUnformatted(("Could not load: " + error_).c_str());
-    ImGui::PopTextWrapPos();
-    ImGui::PopStyleColor();
+    wrapped_text(error_colour, "Could not load: " + error_);
     if (ImGui::SmallButton("Dismiss")) error_.clear();
   }
 }
@@ -196,28 +207,20 @@ void Panel::draw_parameters(SimSession& session) {
     }
   }
   if (!param_error_.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextUnformatted(("Refused: " + param_error_).c_str());
-    ImGui::PopTextWrapPos();
-    ImGui::PopStyleColor();
+    wrapped_text(error_colour, "Refused: " + param_error_);
   }
   draw_stability(session);
 }
 
 void Panel::draw_stability(SimSession& session) {
   const StabilityEstimate e = session.stability();
-  // amber from 90%: just under the limit the cloth is already near the edge (docs/stability.md)
-  const ImVec4 colour = !e.stable()       ? ImVec4(1.0f, 0.4f, 0.4f, 1.0f)
-                        : e.load() >= 0.9 ? ImVec4(1.0f, 0.75f, 0.3f, 1.0f)
-                                          : ImVec4(0.6f, 0.9f, 0.6f, 1.0f);
+  // amber from the advised margin: just under the limit the cloth is already near the edge (docs/stability.md)
+  const ImVec4 colour = !e.stable()                         ? error_colour
+                        : e.load() >= advised_stability_load ? ImVec4(1.0f, 0.75f, 0.3f, 1.0f)
+                                                             : ImVec4(0.6f, 0.9f, 0.6f, 1.0f);
   ImGui::TextColored(colour, "Step stability: fastest mode at %.0f%% of the limit", 100.0 * e.load());
-  if (e.stable()) return;
-  ImGui::PushStyleColor(ImGuiCol_Text, colour);
-  ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28.0f);
-  ImGui::TextUnformatted(stability_warning(e, session.params()).c_str());
-  ImGui::PopTextWrapPos();
-  ImGui::PopStyleColor();
+  // a long line: wrapped at a fixed width, or the auto-sized panel would grow to fit it
+  if (!e.stable()) wrapped_text(colour, stability_warning(e, session.params()), ImGui::GetFontSize() * 28.0f);
 }
 
 void Panel::draw_stats(const SimSession& session, bool paused) {

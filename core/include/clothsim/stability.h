@@ -10,6 +10,11 @@
 
 namespace clothsim {
 
+// The share of the limit the advice aims for (the warning's ks and steps, the
+// bench's stable rows, the panel's amber): 10% below it, where the measured
+// cloth no longer strains past Provot's limit any more than at 200 x 200.
+inline constexpr double advised_stability_load = 0.9;
+
 struct StabilityEstimate {
   double spring_omega_dt = 0;  // dt sqrt(ks / m): one spring on one mass
   // dt sqrt(lambda_max): the cloth's fastest in-plane mode, linearised at rest.
@@ -38,7 +43,7 @@ double ks_for_load(const StabilityEstimate& estimate, const SimParams& params, d
 int simulation_steps_for_load(const StabilityEstimate& estimate, const SimParams& params, double load);
 
 // Empty when stable; otherwise one line saying what is unstable and the two
-// ways out (a softer ks, more steps per frame), each for 0.9 of the limit.
+// ways out (a softer ks, more steps per frame), each for advised_stability_load.
 std::string stability_warning(const StabilityEstimate& estimate, const SimParams& params);
 
 }  // namespace clothsim
