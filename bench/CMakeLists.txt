@@ -17,3 +17,10 @@ add_executable(clothsim-stage-probe stage_probe.cpp bench_scenes.cpp)
 target_link_libraries(clothsim-stage-probe PRIVATE clothsim_core clothsim_options CLI11::CLI11)
 target_compile_definitions(clothsim-stage-probe PRIVATE CLOTHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(clothsim-stage-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The machine's own rates (vector flops, square root and division, memory
+# levels, core to core): the yardstick of docs/performance.md's limit.
+find_package(Threads REQUIRED)
+add_executable(clothsim-machine-probe machine_probe.cpp)
+target_link_libraries(clothsim-machine-probe PRIVATE clothsim_options CLI11::CLI11 Threads::Threads)
+set_target_properties(clothsim-machine-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
