@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
     std::size_t bytes;
     int passes;
   } sizes[] = {{"32 KiB (L1)", 32 << 10, 20000}, {"512 KiB (L2)", 512 << 10, 1000}, {"8 MiB (L3)", 8 << 20, 50},
-               {"256 MiB (memory)", std::size_t{256} << 20, 2}};
+               {"32 MiB", 32 << 20, 10}, {"256 MiB (memory)", std::size_t{256} << 20, 2}};
   for (const auto& s : sizes)
     std::printf("streaming read, %-17s %6.1f GB/s on one core\n", s.level, read_bytes_per_second(s.bytes, s.passes) / 1e9);
   if (std::thread::hardware_concurrency() < 2 || !pin_to_cpu(1)) {
