@@ -5,6 +5,7 @@ add_library(clothsim_core
   src/sim_params.cpp
   src/spatial_hash.cpp
   src/step.cpp
+  src/fused_forces.cpp
   src/spin_barrier.cpp
   src/wind.cpp
   src/cloth_metrics.cpp

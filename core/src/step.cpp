@@ -20,6 +20,8 @@
 #endif
 
 #include "clothsim/spin_barrier.h"
+#include "fused_forces.h"
+#include "step_formulas.h"
 #include "clothsim/tearing.h"
 #include "clothsim/wind.h"
 
@@ -67,29 +69,13 @@ Range share(int n, int t, int threads) {
   return {cut(t), cut(t + 1)};
 }
 
-struct Force3 {
-  double x, y, z;
-};
-
-// Hooke for the spring at slot a of a family, b = a - off:
-// F_a = ks (|pb - pa| - l) / |pb - pa| (pb - pa) on a, and -F_a on b.
-[[gnu::always_inline]] inline Force3 spring_force(const double* x, const double* y, const double* z,
-                                                  std::ptrdiff_t a, std::ptrdiff_t off, const double* rest,
-                                                  const float* alive, double ks) {
-  const double dx = x[a - off] - x[a], dy = y[a - off] - y[a], dz = z[a - off] - z[a];
-  const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
-  const double stretch_force = alive[a] * ks * (len - rest[a]);  // loaded unconditionally: vectorises
-  const double s = len > 0.0 ? stretch_force / len : 0.0;
-  return {s * dx, s * dy, s * dz};
-}
-
 // One family's forces over slots [begin, end), stored per slot (the force on end a).
 void family_forces(const double* __restrict x, const double* __restrict y, const double* __restrict z,
                    std::ptrdiff_t off, const double* __restrict rest, const float* __restrict alive,
                    double ks, double* __restrict fx, double* __restrict fy, double* __restrict fz, int begin,
                    int end) {
   for (int a = begin; a < end; ++a) {
-    const Force3 f = spring_force(x, y, z, a, off, rest, alive, ks);
+    const Force3T<double> f = spring_force(x, y, z, a, off, rest, alive, ks);
     fx[a] = f.x;
     fy[a] = f.y;
     fz[a] = f.z;
@@ -143,13 +129,6 @@ void gather_wind_forces(StepWorkspace& ws, Range r) {
   }
 }
 
-// Damped Verlet for one coordinate: x(t+dt) = x(t) + (1 - d/100) (x(t) -
-// x(t-dt)) + F/m dt^2, with w = 0 for a pinned mass (it stays). The one
-// formula of every Verlet sweep below, so they all round the same way.
-inline double verlet_position(double now, double before, double w, double keep, double force, double dt2_over_m) {
-  return now + w * keep * (now - before) + w * force * dt2_over_m;
-}
-
 // force[q] += as_a[q], then -= as_b[q]: a family's springs seen from their end a and end b.
 // Its own function: inlined into verlet's family loop GCC vectorises it with gathers (3x slower).
 [[gnu::noinline]] void add_spring_ends(double* __restrict force, const double* __restrict as_a,
@@ -184,67 +163,6 @@ template <bool with_wind>
     force = (force + a5[p]) - b5[p];
     const double w = free_weight[p];
     next[p] = verlet_position(cur[p], next[p], w, keep, force, dt2_over_m);
-  }
-}
-
-// Spring forces and Verlet in one pass, for masses [begin, end) whose
-// springs have both ends in the cloth (begin >= the largest offset, end <= n -
-// it), all six families on: each spring's force is computed at both its ends
-// (twice, with spring_force()) and summed in verlet()'s order, so the result
-// is the same bits as storing the forces and gathering them, without the
-// 18 force arrays' stores and loads.
-struct GatherInputs {
-  const double *x, *y, *z;                       // positions now
-  double *next_x, *next_y, *next_z;              // positions one step ago, overwritten with the next
-  const double *wind_x, *wind_y, *wind_z;        // per-mass wind force, or null
-  const double* free_weight;
-  const double* rest[spring_family_count];
-  const float* alive[spring_family_count];
-  std::ptrdiff_t offset[spring_family_count];
-  double ks, keep, dt2_over_m;
-  double external[3];
-};
-
-template <bool with_wind>
-[[gnu::noinline]] void gather_forces_verlet(const GatherInputs& in, int begin, int end) {
-  const double *x = in.x, *y = in.y, *z = in.z;
-  double *nx = in.next_x, *ny = in.next_y, *nz = in.next_z;
-  const double *wx = in.wind_x, *wy = in.wind_y, *wz = in.wind_z;
-  const double* free_weight = in.free_weight;
-  // named, not indexed: GCC turns an array of pointers into gathers
-  const double *r0 = in.rest[0], *r1 = in.rest[1], *r2 = in.rest[2], *r3 = in.rest[3], *r4 = in.rest[4],
-               *r5 = in.rest[5];
-  const float *l0 = in.alive[0], *l1 = in.alive[1], *l2 = in.alive[2], *l3 = in.alive[3], *l4 = in.alive[4],
-              *l5 = in.alive[5];
-  const std::ptrdiff_t o0 = in.offset[0], o1 = in.offset[1], o2 = in.offset[2], o3 = in.offset[3],
-                       o4 = in.offset[4], o5 = in.offset[5];
-  const double ks = in.ks, keep = in.keep, dt2_over_m = in.dt2_over_m;
-  const double ex = in.external[0], ey = in.external[1], ez = in.external[2];
-  // next_* alias none of the inputs, and mass p writes only its own (ivdep:
-  // __restrict on these copies made GCC 12 give up on the loop)
-#pragma GCC ivdep
-  for (int p = begin; p < end; ++p) {
-    double fx = with_wind ? ex + wx[p] : ex;
-    double fy = with_wind ? ey + wy[p] : ey;
-    double fz = with_wind ? ez + wz[p] : ez;
-    // as end a of the family's spring at slot p, then end b of the one at p + offset
-    auto add_family = [&](const double* rest, const float* alive, std::ptrdiff_t off) {
-      const Force3 as_a = spring_force(x, y, z, p, off, rest, alive, ks);
-      const Force3 as_b = spring_force(x, y, z, p + off, off, rest, alive, ks);
-      fx = (fx + as_a.x) - as_b.x;
-      fy = (fy + as_a.y) - as_b.y;
-      fz = (fz + as_a.z) - as_b.z;
-    };
-    add_family(r0, l0, o0);
-    add_family(r1, l1, o1);
-    add_family(r2, l2, o2);
-    add_family(r3, l3, o3);
-    add_family(r4, l4, o4);
-    add_family(r5, l5, o5);
-    const double w = free_weight[p];
-    nx[p] = verlet_position(x[p], nx[p], w, keep, fx, dt2_over_m);
-    ny[p] = verlet_position(y[p], ny[p], w, keep, fy, dt2_over_m);
-    nz[p] = verlet_position(z[p], nz[p], w, keep, fz, dt2_over_m);
   }
 }
 
@@ -338,8 +256,9 @@ bool fusable(const ClothModel& model, const SimParams& params, int lead, int tea
 
 // Spring forces and Verlet over the thread's masses r: the masses within
 // `lead` of either end of the cloth through the stored forces (their springs
-// leave the cloth), the rest with gather_forces_verlet(). Needs no other
-// thread's work, so no barrier.
+// leave the cloth), the rest with forces_verlet_carried() in whole vectors
+// (fused_forces.h) and forces_verlet_twice() for the few it leaves. Needs no
+// other thread's work, so no barrier.
 void forces_and_verlet_fused(const ClothModel& model, const SimParams& params, ClothState& state, StepWorkspace& ws,
                              Range r, int lead) {
   const int n = model.particle_count;
@@ -352,7 +271,7 @@ void forces_and_verlet_fused(const ClothModel& model, const SimParams& params, C
   const int begin = std::max(r.begin, lead), end = std::min(r.end, n - lead);
   if (begin >= end) return;
   const double mass = model.point_mass(params), dt = params.dt();
-  GatherInputs in{};
+  FusedInputs in{};
   in.x = state.position[0].data(), in.y = state.position[1].data(), in.z = state.position[2].data();
   in.next_x = state.last_position[0].data(), in.next_y = state.last_position[1].data(),
   in.next_z = state.last_position[2].data();
@@ -368,10 +287,12 @@ void forces_and_verlet_fused(const ClothModel& model, const SimParams& params, C
   in.keep = 1.0 - params.damping / 100.0;
   in.dt2_over_m = dt * dt / mass;
   for (int axis = 0; axis < 3; ++axis) in.external[axis] = mass * params.gravity[axis];
-  if (wind)
-    gather_forces_verlet<true>(in, begin, end);
-  else
-    gather_forces_verlet<false>(in, begin, end);
+  // whole vectors, whose row springs one vector ahead still lie inside the cloth
+  const int carried_end =
+      carries_row_springs(model) ? begin + std::max(0, std::min(end, n - lead - lane_count) - begin) / lane_count * lane_count
+                                 : begin;
+  if (carried_end > begin) forces_verlet_carried(in, begin, carried_end);
+  forces_verlet_twice(in, carried_end, end);
 }
 
 // Whether a spring of one family in slots [begin, end) may be longer than
@@ -407,19 +328,9 @@ inline double push_scale(double dist2, double min_dist) {
   return (min_dist - dist) / dist;
 }
 
-// Eight doubles / 64-bit integers in one vector register (GCC and clang vector
-// extensions): the contact scan below runs over buckets of 2 to 50 masses,
-// too short for the auto-vectoriser, which leaves such loops scalar.
-using Lanes = double __attribute__((vector_size(8 * sizeof(double))));
-using LaneBits = std::int64_t __attribute__((vector_size(8 * sizeof(double))));
-constexpr int lane_count = 8;
+// The contact scan below runs over buckets of 2 to 50 masses, too short for
+// the auto-vectoriser, which leaves such loops scalar: it is written in Lanes.
 static_assert(lane_count == SpatialHash::sorted_padding);
-
-// (through a reference: a vector returned by value changes the ABI without AVX-512)
-template <class Vector, class T>
-inline void load_lanes(Vector& v, const T* p) {
-  std::memcpy(&v, p, sizeof v);
-}
 
 // Bit l set where lane l is set (all ones): a comparison's lanes as a mask.
 // One instruction with AVX-512DQ; GCC extracts the lanes one by one otherwise.

@@ -1,0 +1,61 @@
+#pragma once
+// Eight doubles (or 64-bit integers) in one vector register, through GCC's
+// and clang's vector extensions: the step's hand-vectorised kernels use them
+// where the auto-vectoriser gives up (short buckets, values carried between
+// iterations). One AVX-512 register with -march=native, two or four narrower
+// ones otherwise.
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
+namespace clothsim {
+
+using Lanes = double __attribute__((vector_size(8 * sizeof(double))));
+using LaneBits = std::int64_t __attribute__((vector_size(8 * sizeof(double))));
+using FloatLanes = float __attribute__((vector_size(8 * sizeof(float))));
+constexpr int lane_count = 8;
+
+// (through a reference: a vector returned by value changes the ABI without AVX-512)
+template <class Vector, class T>
+inline void load_lanes(Vector& v, const T* p) {
+  std::memcpy(&v, p, sizeof v);
+}
+
+template <class Vector, class T>
+inline void store_lanes(T* p, const Vector& v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+inline double square_root(double v) { return std::sqrt(v); }
+
+// Lane by lane, correctly rounded as std::sqrt.
+inline Lanes square_root(const Lanes& v) {
+#if defined(__AVX512F__)
+  // (the maskz form: GCC 12 warns of _mm512_sqrt_pd's undefined pass-through)
+  const __m512d r = _mm512_maskz_sqrt_pd(0xff, reinterpret_cast<const __m512d&>(v));
+  return reinterpret_cast<const Lanes&>(r);
+#else
+  Lanes r;
+  for (int l = 0; l < lane_count; ++l) r[l] = std::sqrt(v[l]);
+  return r;
+#endif
+}
+
+// Lanes first .. 7 of a, then lanes 0 .. first - 1 of b (0 <= first < 8):
+// eight consecutive values of two consecutive vectors.
+inline Lanes joined_lanes(const Lanes& a, const Lanes& b, int first) {
+#if defined(__AVX512F__)
+  const __m512i index = _mm512_add_epi64(_mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0), _mm512_set1_epi64(first));
+  const __m512d r = _mm512_permutex2var_pd(reinterpret_cast<const __m512d&>(a), index, reinterpret_cast<const __m512d&>(b));
+  return reinterpret_cast<const Lanes&>(r);
+#else
+  Lanes r;
+  for (int l = 0; l < lane_count; ++l) r[l] = l + first < lane_count ? a[l + first] : b[l + first - lane_count];
+  return r;
+#endif
+}
+
+}  // namespace clothsim
