@@ -24,6 +24,9 @@ void wrapped_text(const ImVec4& colour, const std::string& text, float wrap_x = 
   ImGui::PopStyleColor();
 }
 
+// Where long messages wrap: unwrapped, the auto-sized panel grows to fit them.
+float long_message_width() { return ImGui::GetFontSize() * 28.0f; }
+
 }  // namespace
 
 std::vector<std::filesystem::path> list_scene_files(const std::filesystem::path& dir) {
@@ -219,8 +222,7 @@ void Panel::draw_stability(SimSession& session) {
                         : e.load() >= advised_stability_load ? ImVec4(1.0f, 0.75f, 0.3f, 1.0f)
                                                              : ImVec4(0.6f, 0.9f, 0.6f, 1.0f);
   ImGui::TextColored(colour, "Step stability: fastest mode at %.0f%% of the limit", 100.0 * e.load());
-  // a long line: wrapped at a fixed width, or the auto-sized panel would grow to fit it
-  if (!e.stable()) wrapped_text(colour, stability_warning(e, session.params()), ImGui::GetFontSize() * 28.0f);
+  if (!e.stable()) wrapped_text(colour, stability_warning(e, session.params()), long_message_width());
 }
 
 void Panel::draw_stats(const SimSession& session, bool paused) {
@@ -245,9 +247,10 @@ void Panel::draw_stats(const SimSession& session, bool paused) {
   ImGui::Text("          colliders %.2f, provot %.2f", p.colliders, p.provot);
   ImGui::Text("frame %ld, t = %.3f s", session.simulated_frames(), session.state().time);
   if (session.instability().unstable)
-    ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "unstable at step %llu: %s (press R)",
-                       static_cast<unsigned long long>(session.instability().step),
-                       session.instability().reason.c_str());
+    wrapped_text(error_colour,
+                 "unstable at step " + std::to_string(session.instability().step) + ": " +
+                     session.instability().reason + " (press R)",
+                 long_message_width());
 }
 
 }  // namespace clothsim
