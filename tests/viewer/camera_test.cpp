@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 using namespace clothsim;
 
@@ -12,20 +14,43 @@ constexpr double pi = 3.14159265358979323846;
 
 OrbitCamera framed() {
   OrbitCamera c;
-  c.frame(Vec3(0.5, 1.0, 0.5), 1.0);
+  c.frame(Vec3(0, 0, 0), Vec3(1, 1, 1), 1.0);
   return c;
 }
 }  // namespace
 
-TEST(Camera, FrameTargetsCentroidAtDistanceFromClothSize) {
+TEST(Camera, FrameTargetsTheBoxCentreFromWhereTheWholeBoxIsInView) {
   OrbitCamera c;
-  c.frame(Vec3(0.5, 0.8, 0.25), 2.0);
-  // the original halves the centroid's height: the cloth falls towards y = 0
-  EXPECT_TRUE(c.target().isApprox(Vec3(0.5, 0.4, 0.25)));
-  EXPECT_NEAR(c.distance(), 2.5 * 0.9 * 2.0, 1e-12);
+  const Vec3 low(0, 0, 0), high(2, 0.8, 0.5);
+  c.frame(low, high, 2.0);
+  EXPECT_TRUE(c.target().isApprox(Vec3(1, 0.4, 0.25)));
   EXPECT_NEAR(c.limits().min_distance, 0.18, 1e-12);
   EXPECT_NEAR(c.limits().max_distance, 36.0, 1e-12);
   EXPECT_NEAR((c.position() - c.target()).norm(), c.distance(), 1e-12);
+  // every corner lands within 90% of the half height and width (a square
+  // window), and one corner on that bound: no farther than needed
+  const Mat4 to_clip = c.projection_matrix(1.0) * c.view_matrix();
+  double widest = 0;
+  for (int k = 0; k < 8; ++k) {
+    const Vec3 corner(k & 1 ? high.x() : low.x(), k & 2 ? high.y() : low.y(), k & 4 ? high.z() : low.z());
+    const Eigen::Vector4d clip = to_clip * corner.homogeneous();
+    widest = std::max({widest, std::abs(clip.x() / clip.w()), std::abs(clip.y() / clip.w())});
+  }
+  EXPECT_NEAR(widest, 0.9, 1e-9);
+}
+
+TEST(Camera, FrameOfASmallBoxStaysAtTheOriginalsStartDistance) {
+  OrbitCamera c;
+  c.frame(Vec3(0, 0, 0), Vec3(0.1, 0.1, 0.1), 1.0);
+  EXPECT_NEAR(c.distance(), 2.0 * 0.9, 1e-12);  // twice the canonical 0.9 size
+}
+
+TEST(Camera, FrameOfANonFiniteBoxLooksAtTheOrigin) {
+  OrbitCamera c;
+  const double inf = std::numeric_limits<double>::infinity();
+  c.frame(Vec3(inf, inf, inf), Vec3(-inf, -inf, -inf), 1.0);  // an empty Aabb
+  EXPECT_TRUE(c.target().isApprox(Vec3::Zero()));
+  EXPECT_TRUE(std::isfinite(c.distance()));
 }
 
 TEST(Camera, AxesAreOrthonormalAndForwardPointsAtTarget) {

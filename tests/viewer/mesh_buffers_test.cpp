@@ -211,6 +211,20 @@ TEST(MeshBuffers, ClothSizeIsTheLargerSide) {
   EXPECT_DOUBLE_EQ(cloth_size(small_cloth()), 2.0);
 }
 
+TEST(MeshBuffers, FramingBoxHoldsTheClothAndTheGroundUnderIt) {
+  // a horizontal cloth at y = 1 (the loader's default): from the ground up to it
+  const ClothModel m = small_cloth();
+  ClothState s = m.initial_state();
+  Aabb box = framing_box(s);
+  EXPECT_TRUE(box.lo.isApprox(Vec3(0, 0, 0))) << box.lo.transpose();
+  EXPECT_TRUE(box.hi.isApprox(Vec3(2.0, 1.0, 1.5))) << box.hi.transpose();
+  // a cloth below the ground still reaches up to it
+  for (double& y : s.position[1]) y = -3.0;
+  box = framing_box(s);
+  EXPECT_DOUBLE_EQ(box.lo.y(), -3.0);
+  EXPECT_DOUBLE_EQ(box.hi.y(), 0.0);
+}
+
 namespace {
 // Positions and normals of a MeshData, vertex by vertex.
 std::vector<std::pair<Vec3, Vec3>> vertices_of(const MeshData& m) {

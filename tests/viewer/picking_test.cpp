@@ -13,7 +13,7 @@ namespace {
 
 OrbitCamera framed() {
   OrbitCamera c;
-  c.frame(Vec3(0.5, 1.0, 0.5), 1.0);
+  c.frame(Vec3(0, 0, 0), Vec3(1, 1, 1), 1.0);
   c.rotate(0.4, 0.2);
   return c;
 }
@@ -87,7 +87,7 @@ TEST(Picking, PickVertexAtAGrazingViewTakesTheVertexNotANearerRow) {
   // the viewer's opening view of a 50 x 50 cloth: rows 4 apart are 8 pixels apart on screen
   const Cloth c(50);
   OrbitCamera cam;
-  cam.frame(Vec3(0.5, 1.0, 0.5), 1.0);
+  cam.frame(Vec3(0, 0, 0), Vec3(1, 1, 1), 1.0);
   for (int i : {c.model.index(25, 30), c.model.index(40, 20), c.model.index(3, 45)}) {
     const Eigen::Vector2d px = project(cam, c.state.get(i), 1024, 800);
     EXPECT_EQ(pick_vertex(c.state, c.model.triangles, camera_ray(cam, px.x(), px.y(), 1024, 800), 0.01),

@@ -286,7 +286,8 @@ struct SceneView {
       : scene(clothsim::load_scene(::scene(name))),
         model(clothsim::build_cloth_model(scene.cloth)),
         start(model.initial_state()) {
-    camera.frame(clothsim::centroid(start), clothsim::cloth_size(model));
+    const clothsim::Aabb box = clothsim::framing_box(start);  // as App::show_new_scene
+    camera.frame(box.lo, box.hi, clothsim::cloth_size(model));
   }
   // The pixel where the camera draws p.
   std::pair<int, int> pixel(const Vec3& p) const {
@@ -422,8 +423,9 @@ TEST(ShadingModes, TexturedShowsTheFabricChecksAndShadedDoesNot) {
   ASSERT_EQ(r.rc, 0) << describe(r);
   ASSERT_EQ(r.screenshots.size(), 2u) << describe(r);
   const PngImage shaded = PngImage::load(r.screenshots[0]), textured = PngImage::load(r.screenshots[1]);
-  EXPECT_GT(fraction_yellow(textured), 0.03) << "no yellow checks";
-  EXPECT_GT(fraction_navy(textured), 0.03) << "no navy checks";
+  // (the cloth covers about 6% of the view, the floor under it framed too; shaded shows 10x less of either)
+  EXPECT_GT(fraction_yellow(textured), 0.02) << "no yellow checks";
+  EXPECT_GT(fraction_navy(textured), 0.02) << "no navy checks";
   // the terracotta cloth has neither
   EXPECT_LT(fraction_yellow(shaded), 0.002);
   EXPECT_LT(fraction_navy(shaded), 0.002);

@@ -253,7 +253,8 @@ bool App::save(const std::filesystem::path& path, bool announce) {
 
 void App::show_new_scene() {
   renderer_->set_scene(session_.model(), session_.colliders(), session_.state());
-  camera_.frame(centroid(session_.state()), cloth_size(session_.model()));
+  const Aabb box = framing_box(session_.state());
+  camera_.frame(box.lo, box.hi, cloth_size(session_.model()));
   apply_scene_look();
   session_.scene_changed = false;
 }

@@ -8,15 +8,29 @@ namespace {
 constexpr double pi = 3.14159265358979323846;
 }
 
-void OrbitCamera::frame(const Vec3& centroid, double cloth_size) {
-  // the original: canonical distance 0.9 size, zoom 1/10 .. 20x canonical; it starts at twice
-  // the canonical distance, we start a little farther so the cloth stays in view as it falls
+void OrbitCamera::frame(const Vec3& low, const Vec3& high, double cloth_size) {
+  // the original: canonical distance 0.9 size, zoom 1/10 .. 20x canonical
   const double size = cloth_size > 0 && std::isfinite(cloth_size) ? cloth_size : 1.0;
   const double canonical = 0.9 * size;
   limits_.min_distance = canonical / 10.0;
   limits_.max_distance = canonical * 20.0;
-  home_target_ = Vec3(centroid.x(), centroid.y() / 2, centroid.z());
-  home_distance_ = 2.5 * canonical;
+  const bool finite = low.allFinite() && high.allFinite();
+  home_target_ = finite ? Vec3(0.5 * (low + high)) : Vec3::Zero();
+  home_distance_ = 2.0 * canonical;  // the original's start, the nearest we frame from
+  reset();
+  if (finite) {
+    // near enough that every corner of the box lies within 90% of the view's
+    // half height (and half width, taken as no wider: windows are landscape)
+    // from the start direction
+    const double reach = 0.9 * std::tan(vertical_fov / 2);
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 corner(k & 1 ? high.x() : low.x(), k & 2 ? high.y() : low.y(), k & 4 ? high.z() : low.z());
+      const Vec3 rel = corner - home_target_;
+      const double across = std::max(std::abs(rel.dot(right())), std::abs(rel.dot(up())));
+      home_distance_ = std::max(home_distance_, across / reach - rel.dot(forward()));
+    }
+    home_distance_ = std::clamp(home_distance_, limits_.min_distance, limits_.max_distance);
+  }
   reset();
 }
 

@@ -219,4 +219,12 @@ double cloth_size(const ClothModel& model) {
   return size > 0 && std::isfinite(size) ? size : 1.0;
 }
 
+Aabb framing_box(const ClothState& state) {
+  Aabb box;
+  for (int i = 0; i < state.particle_count(); ++i) box.grow(state.get(i));
+  box.lo.y() = std::min(box.lo.y(), 0.0);
+  box.hi.y() = std::max(box.hi.y(), 0.0);
+  return box;
+}
+
 }  // namespace clothsim

@@ -26,12 +26,14 @@ class OrbitCamera {
   static constexpr double start_azimuth = 0.3;     // rad, a little to the side
   static constexpr double start_elevation = 0.35;  // rad, a little from above
 
-  // Frames a cloth as the original does: target at its centroid with the height
-  // halved (the cloth falls towards the ground at y = 0, so the view centres
-  // where it will hang), distance 2.25 * its size (size = max(width, height);
-  // the original's 1.8 crops the fallen cloth),
-  // zoom limits 0.09 size .. 18 size.
-  void frame(const Vec3& centroid, double cloth_size);
+  // Frames the box [low, high] (framing_box(): the cloth and the ground it
+  // falls towards): target at its centre, from the start direction far enough
+  // that every corner lies within 90% of the view's half height (and half
+  // width, for a window at least as wide as high), and no nearer than the
+  // original's start (1.8 cloth sizes; its centroid at half height cropped a
+  // cloth draped over a sphere); zoom limits 0.09 .. 18 cloth sizes, as the
+  // original's.
+  void frame(const Vec3& low, const Vec3& high, double cloth_size);
   // Back to the framing of the last frame() call (SPACE).
   void reset();
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "clothsim/bvh.h"
 #include "clothsim/cloth_model.h"
 #include "clothsim/cloth_state.h"
 #include "clothsim/colliders.h"
@@ -80,5 +81,9 @@ std::array<float, 16> pose_model_matrix(const RigidPose& pose);
 
 // The cloth's extent for camera framing: max(width, height) (m), or 1 when that is not positive.
 double cloth_size(const ClothModel& model);
+// What the camera frames when a scene opens: the cloth's masses and, under
+// them, the ground at y = 0 that the cloth falls towards (as the original
+// assumes).
+Aabb framing_box(const ClothState& state);
 
 }  // namespace clothsim
