@@ -18,7 +18,7 @@ using LaneBits = std::int64_t __attribute__((vector_size(8 * sizeof(double))));
 using FloatLanes = float __attribute__((vector_size(8 * sizeof(float))));
 constexpr int lane_count = 8;
 
-// (through a reference: a vector returned by value changes the ABI without AVX-512)
+// Unaligned loads and stores of a whole vector (memcpy: no aliasing rules broken).
 template <class Vector, class T>
 inline void load_lanes(Vector& v, const T* p) {
   std::memcpy(&v, p, sizeof v);

@@ -19,10 +19,10 @@
 #endif
 
 #include "clothsim/spin_barrier.h"
-#include "fused_forces.h"
-#include "step_formulas.h"
 #include "clothsim/tearing.h"
 #include "clothsim/wind.h"
+#include "fused_forces.h"
+#include "step_formulas.h"
 
 namespace clothsim {
 namespace {
