@@ -215,14 +215,35 @@ TEST(MeshBuffers, FramingBoxHoldsTheClothAndTheGroundUnderIt) {
   // a horizontal cloth at y = 1 (the loader's default): from the ground up to it
   const ClothModel m = small_cloth();
   ClothState s = m.initial_state();
-  Aabb box = framing_box(s);
+  Colliders none;
+  Aabb box = framing_box(s, none);
   EXPECT_TRUE(box.lo.isApprox(Vec3(0, 0, 0))) << box.lo.transpose();
   EXPECT_TRUE(box.hi.isApprox(Vec3(2.0, 1.0, 1.5))) << box.hi.transpose();
   // a cloth below the ground still reaches up to it
   for (double& y : s.position[1]) y = -3.0;
-  box = framing_box(s);
+  box = framing_box(s, none);
   EXPECT_DOUBLE_EQ(box.lo.y(), -3.0);
   EXPECT_DOUBLE_EQ(box.hi.y(), 0.0);
+}
+
+TEST(MeshBuffers, FramingBoxHoldsTheBoundedCollidersButNoPlane) {
+  const ClothModel m = small_cloth();  // x 0 .. 2, y 1, z 0 .. 1.5
+  const ClothState s = m.initial_state();
+  Colliders c;
+  c.spheres.push_back({Vec3(5, 0.5, 0.5), 0.5});
+  Box turned;
+  turned.center = Vec3(0, 0.5, -2);
+  turned.half_extents = Vec3(1, 0.1, 0.1);
+  turned.rotation = rotation_from_degrees(Vec3(0, 90, 0));  // its long axis along z
+  c.boxes.push_back(turned);
+  c.capsules.push_back({Vec3(0, 3, 0), Vec3(1, 3, 0), 0.25});
+  c.planes.push_back({Vec3(0, -100, 0), Vec3(0, 1, 0)});
+  const Aabb box = framing_box(s, c);
+  EXPECT_NEAR(box.hi.x(), 5.5, 1e-12);   // the sphere
+  EXPECT_NEAR(box.lo.z(), -3.0, 1e-12);  // the turned box's long axis
+  EXPECT_NEAR(box.lo.x(), -0.25, 1e-12); // the capsule's end, not the box's short side (-0.1)
+  EXPECT_NEAR(box.hi.y(), 3.25, 1e-12);  // the capsule
+  EXPECT_NEAR(box.lo.y(), 0.0, 1e-12);   // the ground, not the plane far below
 }
 
 namespace {

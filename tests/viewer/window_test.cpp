@@ -286,7 +286,7 @@ struct SceneView {
       : scene(clothsim::load_scene(::scene(name))),
         model(clothsim::build_cloth_model(scene.cloth)),
         start(model.initial_state()) {
-    const clothsim::Aabb box = clothsim::framing_box(start);  // as App::show_new_scene
+    const clothsim::Aabb box = clothsim::framing_box(start, scene.colliders);  // as App::show_new_scene
     camera.frame(box.lo, box.hi, clothsim::cloth_size(model));
   }
   // The pixel where the camera draws p.

@@ -253,7 +253,7 @@ bool App::save(const std::filesystem::path& path, bool announce) {
 
 void App::show_new_scene() {
   renderer_->set_scene(session_.model(), session_.colliders(), session_.state());
-  const Aabb box = framing_box(session_.state());
+  const Aabb box = framing_box(session_.state(), session_.colliders());
   camera_.frame(box.lo, box.hi, cloth_size(session_.model()));
   apply_scene_look();
   session_.scene_changed = false;

@@ -219,9 +219,16 @@ double cloth_size(const ClothModel& model) {
   return size > 0 && std::isfinite(size) ? size : 1.0;
 }
 
-Aabb framing_box(const ClothState& state) {
+Aabb framing_box(const ClothState& state, const Colliders& colliders) {
   Aabb box;
   for (int i = 0; i < state.particle_count(); ++i) box.grow(state.get(i));
+  auto grow_around = [&](const Vec3& centre, const Vec3& half) { box.grow(centre - half), box.grow(centre + half); };
+  for (const Sphere& s : colliders.spheres) grow_around(s.origin, Vec3::Constant(s.radius));
+  // a rotated box reaches |R| h from its centre along each world axis
+  for (const Box& b : colliders.boxes) grow_around(b.center, b.rotation.cwiseAbs() * b.half_extents);
+  for (const Capsule& c : colliders.capsules)
+    for (const Vec3& end : {c.a, c.b}) grow_around(end, Vec3::Constant(c.radius));
+  for (const MeshCollider& m : colliders.meshes) box.grow(m.bvh.bounds());
   box.lo.y() = std::min(box.lo.y(), 0.0);
   box.hi.y() = std::max(box.hi.y(), 0.0);
   return box;

@@ -81,9 +81,10 @@ std::array<float, 16> pose_model_matrix(const RigidPose& pose);
 
 // The cloth's extent for camera framing: max(width, height) (m), or 1 when that is not positive.
 double cloth_size(const ClothModel& model);
-// What the camera frames when a scene opens: the cloth's masses and, under
-// them, the ground at y = 0 that the cloth falls towards (as the original
-// assumes).
-Aabb framing_box(const ClothState& state);
+// What the camera frames when a scene opens: the cloth's masses, the bounded
+// colliders (spheres, boxes, capsules, meshes at their start poses; planes
+// are unbounded) and, under them, the ground at y = 0 that the cloth falls
+// towards (as the original assumes).
+Aabb framing_box(const ClothState& state, const Colliders& colliders);
 
 }  // namespace clothsim
