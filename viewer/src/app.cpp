@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <iostream>
 
-#include "clothsim/cloth_metrics.h"
 #include "clothsim/errors.h"
 #include "clothsim_viewer/mesh_buffers.h"
 #include "screenshot.h"

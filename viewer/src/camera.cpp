@@ -17,7 +17,7 @@ void OrbitCamera::frame(const Vec3& low, const Vec3& high, double cloth_size) {
   const bool finite = low.allFinite() && high.allFinite();
   home_target_ = finite ? Vec3(0.5 * (low + high)) : Vec3::Zero();
   home_distance_ = 2.0 * canonical;  // the original's start, the nearest we frame from
-  reset();
+  reset();  // the start direction first: the corners are measured along its axes
   if (finite) {
     // near enough that every corner of the box lies within 90% of the view's
     // half height (and half width, taken as no wider: windows are landscape)
