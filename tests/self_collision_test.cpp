@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <numeric>
+#include <vector>
+
 #include "clothsim/step.h"
 
 namespace clothsim {
@@ -77,6 +81,62 @@ TEST(SelfCollide, MassesInNeighbouringBoxesDoNotInteract) {
   StepWorkspace ws(t.model);
   self_collide(t.model, t.params, t.state, ws);
   EXPECT_EQ(t.state, before);
+}
+
+// 42 masses in one box, 0.04 m across, with 2 * thickness = 0.019: most
+// vectors of 8 neighbours hold several contacts, some straddle the vectors'
+// ends. Each mass's summed pushes and count are the plain pair loop's to the
+// bit (the same additions in the same order: neighbours by increasing
+// index), and so is where it moves. (The sums are checked themselves: a
+// rounding of a sum vanishes once it is averaged and added to the position.)
+TEST(SelfCollide, CrowdedBoxSumsLikeAPlainPairLoopExactly) {
+  ClothSpec spec;
+  spec.num_width_points = 7;
+  spec.num_height_points = 6;
+  spec.width = spec.height = 1.0;  // box w = 3 / 7, h = t = 0.5: the 0.04 m cube below is inside (0, 0, 0)
+  spec.thickness = 0.0095;
+  ClothModel model = build_cloth_model(spec);
+  model.pinned.assign(model.particle_count, 0);
+  model.pinned[5] = 1;
+  ClothState state = model.initial_state();
+  std::uint64_t seed = 12345;
+  auto next = [&] {  // deterministic, in [0, 1)
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(seed >> 11) / 9007199254740992.0;
+  };
+  for (int i = 0; i < model.particle_count; ++i)
+    state.set(i, {0.1 + 0.04 * next(), 0.2 + 0.04 * next(), 0.3 + 0.04 * next()});
+  state.set(9, state.get(8));  // coinciding masses: no direction, no push between them
+  SimParams params;
+  params.simulation_steps = 30;
+
+  const int n = model.particle_count;
+  std::vector<Vec3> sum(n, Vec3::Zero());
+  std::vector<int> touching(n, 0);
+  const double min_dist = 2 * spec.thickness;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const Vec3 d = state.get(i) - state.get(j);
+      const double dist = std::sqrt(d.x() * d.x() + d.y() * d.y() + d.z() * d.z());
+      if (j == i || dist >= min_dist || dist == 0.0) continue;
+      sum[i] += d * ((min_dist - dist) / dist);
+      ++touching[i];
+    }
+  ASSERT_GT(std::accumulate(touching.begin(), touching.end(), 0), 8 * n);  // many contacts per vector
+  ASSERT_EQ(touching[9], touching[8]);
+
+  const ClothState before = state;
+  StepWorkspace ws(model);
+  self_collide(model, params, state, ws);
+  for (int e = 0; e < n; ++e) {  // the sums are per hash entry slot
+    const int i = ws.hash.entries()[e];
+    EXPECT_EQ(Vec3(ws.push_sum[0][e], ws.push_sum[1][e], ws.push_sum[2][e]), sum[i]) << "mass " << i;
+    EXPECT_EQ(ws.push_count[e], touching[i]) << "mass " << i;
+  }
+  for (int i = 0; i < n; ++i) {
+    const Vec3 moved = i == 5 ? before.get(i) : before.get(i) + sum[i] / touching[i] / params.simulation_steps;
+    EXPECT_EQ(state.get(i), moved) << "mass " << i;
+  }
 }
 
 }  // namespace

@@ -29,6 +29,37 @@ inline void store_lanes(T* p, const Vector& v) {
   std::memcpy(p, &v, sizeof v);
 }
 
+// The lanes whose bit is set in `mask` read from / written to p[lane]; the
+// others are neither read nor written (so a vector may end past an array, or
+// run into slots another thread owns). Read lanes outside the mask are 0.
+inline Lanes masked_load(const double* p, unsigned mask) {
+#if defined(__AVX512F__)
+  const __m512d r = _mm512_maskz_loadu_pd(static_cast<__mmask8>(mask), p);
+  return reinterpret_cast<const Lanes&>(r);
+#else
+  Lanes r = {};
+  for (int l = 0; l < lane_count; ++l)
+    if (mask >> l & 1) r[l] = p[l];
+  return r;
+#endif
+}
+
+inline void masked_store(double* p, unsigned mask, const Lanes& v) {
+#if defined(__AVX512F__)
+  _mm512_mask_storeu_pd(p, static_cast<__mmask8>(mask), reinterpret_cast<const __m512d&>(v));
+#else
+  for (int l = 0; l < lane_count; ++l)
+    if (mask >> l & 1) p[l] = v[l];
+#endif
+}
+
+// s + v[0] + v[1] + ... + v[7], added left to right: the order, and so the
+// rounding, of a scalar loop over the lanes.
+inline double add_in_lane_order(double s, const Lanes& v) {
+  for (int l = 0; l < lane_count; ++l) s += v[l];
+  return s;
+}
+
 inline double square_root(double v) { return std::sqrt(v); }
 
 // Lane by lane, correctly rounded as std::sqrt.

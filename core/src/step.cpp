@@ -343,25 +343,28 @@ static_assert(lane_count == SpatialHash::sorted_padding);
 #endif
 }
 
-// Lane l set where mass start + l (bucket order, before `last`) shares e's
-// box and is in contact with it: in_contact() lane by lane. Reads a whole
-// vector past `last` (the hash pads its sorted arrays) and masks those lanes off.
-[[gnu::always_inline]] inline LaneBits contact_lanes(const double* px, const double* py, const double* pz,
-                                                     const CellKey* key, int e, int start, int last,
-                                                     double min_dist2) {
+// The pairs of mass e with masses start .. start + 7 (bucket order, before
+// `last`): their differences pe - p, squared distances, and the lanes that
+// share e's box and are in contact with it (in_contact() lane by lane). Reads
+// a whole vector past `last` (the hash pads its sorted arrays) and masks those lanes off.
+struct PairLanes {
+  Lanes dx, dy, dz, dist2;
+  LaneBits contact;
+};
+
+[[gnu::always_inline]] inline PairLanes pair_lanes(const double* px, const double* py, const double* pz,
+                                                   const CellKey* key, int e, int start, int last,
+                                                   double min_dist2) {
   const LaneBits lane = {0, 1, 2, 3, 4, 5, 6, 7};
   Lanes x, y, z;
   LaneBits k;
   load_lanes(x, px + start), load_lanes(y, py + start), load_lanes(z, pz + start), load_lanes(k, key + start);
-  const Lanes dx = px[e] - x, dy = py[e] - y, dz = pz[e] - z;
-  const Lanes dist2 = dx * dx + dy * dy + dz * dz;
-  return (dist2 < min_dist2) & (dist2 != 0.0) & (k == static_cast<std::int64_t>(key[e])) & (lane < last - start);
-}
-
-[[gnu::always_inline]] inline bool any_lane(const LaneBits& v) {
-  std::int64_t any = 0;
-  for (int l = 0; l < lane_count; ++l) any |= v[l];
-  return any != 0;
+  PairLanes pair;
+  pair.dx = px[e] - x, pair.dy = py[e] - y, pair.dz = pz[e] - z;
+  pair.dist2 = pair.dx * pair.dx + pair.dy * pair.dy + pair.dz * pair.dz;
+  pair.contact = (pair.dist2 < min_dist2) & (pair.dist2 != 0.0) & (k == static_cast<std::int64_t>(key[e])) &
+                 (lane < last - start);
+  return pair;
 }
 
 void swap_positions(ClothState& state) {
@@ -374,6 +377,14 @@ void swap_positions(ClothState& state) {
 // computed before any is applied (Jacobi), and boxes never share masses, so
 // buckets are independent. Pairs run in increasing order, so each mass's
 // pushes add up in the order of its neighbours' indices.
+//
+// Mass e meets its later neighbours a vector of 8 at a time; where a vector
+// holds contacts, their pushes are computed in its lanes (push_scale() lane
+// by lane): each neighbour's own sum takes its push with a masked store, and
+// e's sum adds the lanes left to right (the others hold -0.0, which adds
+// nothing), so every sum is the scalar loop's to the bit. A folded cloth has
+// many contacts per vector, where one at a time the scalar path waited on
+// each square root and division in turn.
 void self_collide_buckets(const ClothModel& model, const SimParams& params, ClothState& state,
                           StepWorkspace& ws, Range buckets) {
   const SpatialHash& hash = ws.hash;
@@ -386,32 +397,38 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
   double* __restrict sx = ws.push_sum[0].data();
   double* __restrict sy = ws.push_sum[1].data();
   double* __restrict sz = ws.push_sum[2].data();
-  int* __restrict count = ws.push_count.data();
+  double* __restrict count = ws.push_count.data();
   const double min_dist = 2.0 * model.thickness;
   const double steps = params.simulation_steps;
   const double min_dist2 = min_dist * min_dist;
+  const Lanes nothing = Lanes{} - 0.0;  // -0.0 in every lane: x + -0.0 is x, for x = +0.0 too
   for (int c = buckets.begin; c < buckets.end; ++c) {
     const auto [first, last] = hash.crowded_ranges()[c];
-    // most buckets touch nobody: one branch-free vector scan of all their pairs says so
-    LaneBits any_contact = {};
-    for (int e = first; e < last; ++e)
-      for (int start = e + 1; start < last; start += lane_count)
-        any_contact |= contact_lanes(px, py, pz, key, e, start, last, min_dist2);
-    if (!any_lane(any_contact)) continue;
-    // the others again, pushing apart only the pairs found
     for (int q = first; q < last; ++q) sx[q] = sy[q] = sz[q] = count[q] = 0;
+    bool any_contact = false;
     for (int e = first; e < last; ++e) {
+      // e's pushes from the masses before it are in the sums already
+      double ex = sx[e], ey = sy[e], ez = sz[e], ec = count[e];
       for (int start = e + 1; start < last; start += lane_count) {
-        for (unsigned contacts = lane_mask(contact_lanes(px, py, pz, key, e, start, last, min_dist2)); contacts;
-             contacts &= contacts - 1) {
-          const int g = start + std::countr_zero(contacts);
-          const double dx = px[e] - px[g], dy = py[e] - py[g], dz = pz[e] - pz[g];
-          const double k = push_scale(dx * dx + dy * dy + dz * dz, min_dist);  // push on e: (pe - pg) k; on g: the opposite
-          sx[e] += dx * k, sy[e] += dy * k, sz[e] += dz * k, ++count[e];
-          sx[g] -= dx * k, sy[g] -= dy * k, sz[g] -= dz * k, ++count[g];
-        }
+        const PairLanes pair = pair_lanes(px, py, pz, key, e, start, last, min_dist2);
+        const unsigned contacts = lane_mask(pair.contact);
+        if (!contacts) continue;  // most vectors: a branch that is predicted
+        any_contact = true;
+        const Lanes dist = square_root(pair.dist2);
+        const Lanes k = (min_dist - dist) / dist;  // push on e: (pe - pg) k; on g: the opposite
+        const Lanes push_x = pair.contact ? pair.dx * k : nothing;
+        const Lanes push_y = pair.contact ? pair.dy * k : nothing;
+        const Lanes push_z = pair.contact ? pair.dz * k : nothing;
+        ex = add_in_lane_order(ex, push_x), ey = add_in_lane_order(ey, push_y), ez = add_in_lane_order(ez, push_z);
+        ec += std::popcount(contacts);
+        masked_store(sx + start, contacts, masked_load(sx + start, contacts) - push_x);
+        masked_store(sy + start, contacts, masked_load(sy + start, contacts) - push_y);
+        masked_store(sz + start, contacts, masked_load(sz + start, contacts) - push_z);
+        masked_store(count + start, contacts, masked_load(count + start, contacts) + 1.0);
       }
+      sx[e] = ex, sy[e] = ey, sz[e] = ez, count[e] = ec;
     }
+    if (!any_contact) continue;
     // px[e] is mass i's position now (sorted this step, one bucket per mass,
     // nothing moved it since): the pushed position is written without reading
     // state.position back, a cache miss per coordinate on a large cloth

@@ -34,7 +34,7 @@ struct StepWorkspace {
   // vertex_triangles[vertex_triangle_start[i] .. vertex_triangle_start[i + 1]).
   std::vector<int> vertex_triangle_start, vertex_triangles;
   Coords push_sum;                 // m, self-collision pushes summed per hash entry slot
-  std::vector<int> push_count;     // pushes per hash entry slot
+  std::vector<double> push_count;  // pushes per hash entry slot (a double: added in vectors like the sums, exactly)
   SpatialHash hash;
   RobustSelfCollisionWorkspace robust;  // SelfCollisionMode::robust's hash
   StepProfile profile;
