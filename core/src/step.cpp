@@ -402,32 +402,56 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
   const double steps = params.simulation_steps;
   const double min_dist2 = min_dist * min_dist;
   const Lanes nothing = Lanes{} - 0.0;  // -0.0 in every lane: x + -0.0 is x, for x = +0.0 too
+  // The vectors with contacts, queued by a branch-free scan and pushed in
+  // their order (the order of the sums): a branch per vector on whether it
+  // holds contacts mispredicts, and each miss cut short the square roots
+  // and divisions in flight.
+  struct ContactVector {
+    int e, start;
+  };
+  constexpr int queue_capacity = 256;
+  ContactVector queue[queue_capacity + 1];  // + 1: the branch-free append writes one past the last
+  int hash_last = 0;  // the bucket's end
+  auto push_queued = [&](int queued) {
+    int current = queue[0].e;
+    double ex = sx[current], ey = sy[current], ez = sz[current], ec = count[current];
+    for (int q = 0; q < queued; ++q) {
+      const auto [e, start] = queue[q];
+      if (e != current) {
+        // e's pushes from the masses before it are in the sums already
+        sx[current] = ex, sy[current] = ey, sz[current] = ez, count[current] = ec;
+        current = e;
+        ex = sx[e], ey = sy[e], ez = sz[e], ec = count[e];
+      }
+      const PairLanes pair = pair_lanes(px, py, pz, key, e, start, hash_last, min_dist2);
+      const unsigned contacts = lane_mask(pair.contact);
+      const Lanes dist = square_root(pair.dist2);
+      const Lanes k = (min_dist - dist) / dist;  // push on e: (pe - pg) k; on g: the opposite
+      const Lanes push_x = pair.contact ? pair.dx * k : nothing;
+      const Lanes push_y = pair.contact ? pair.dy * k : nothing;
+      const Lanes push_z = pair.contact ? pair.dz * k : nothing;
+      ex = add_in_lane_order(ex, push_x), ey = add_in_lane_order(ey, push_y), ez = add_in_lane_order(ez, push_z);
+      ec += std::popcount(contacts);
+      masked_store(sx + start, contacts, masked_load(sx + start, contacts) - push_x);
+      masked_store(sy + start, contacts, masked_load(sy + start, contacts) - push_y);
+      masked_store(sz + start, contacts, masked_load(sz + start, contacts) - push_z);
+      masked_store(count + start, contacts, masked_load(count + start, contacts) + 1.0);
+    }
+    sx[current] = ex, sy[current] = ey, sz[current] = ez, count[current] = ec;
+  };
   for (int c = buckets.begin; c < buckets.end; ++c) {
     const auto [first, last] = hash.crowded_ranges()[c];
+    hash_last = last;
     for (int q = first; q < last; ++q) sx[q] = sy[q] = sz[q] = count[q] = 0;
     bool any_contact = false;
-    for (int e = first; e < last; ++e) {
-      // e's pushes from the masses before it are in the sums already
-      double ex = sx[e], ey = sy[e], ez = sz[e], ec = count[e];
+    int queued = 0;
+    for (int e = first; e < last; ++e)
       for (int start = e + 1; start < last; start += lane_count) {
-        const PairLanes pair = pair_lanes(px, py, pz, key, e, start, last, min_dist2);
-        const unsigned contacts = lane_mask(pair.contact);
-        if (!contacts) continue;  // most vectors: a branch that is predicted
-        any_contact = true;
-        const Lanes dist = square_root(pair.dist2);
-        const Lanes k = (min_dist - dist) / dist;  // push on e: (pe - pg) k; on g: the opposite
-        const Lanes push_x = pair.contact ? pair.dx * k : nothing;
-        const Lanes push_y = pair.contact ? pair.dy * k : nothing;
-        const Lanes push_z = pair.contact ? pair.dz * k : nothing;
-        ex = add_in_lane_order(ex, push_x), ey = add_in_lane_order(ey, push_y), ez = add_in_lane_order(ez, push_z);
-        ec += std::popcount(contacts);
-        masked_store(sx + start, contacts, masked_load(sx + start, contacts) - push_x);
-        masked_store(sy + start, contacts, masked_load(sy + start, contacts) - push_y);
-        masked_store(sz + start, contacts, masked_load(sz + start, contacts) - push_z);
-        masked_store(count + start, contacts, masked_load(count + start, contacts) + 1.0);
+        queue[queued] = {e, start};
+        queued += lane_mask(pair_lanes(px, py, pz, key, e, start, last, min_dist2).contact) != 0;
+        if (queued == queue_capacity) push_queued(queued), queued = 0, any_contact = true;
       }
-      sx[e] = ex, sy[e] = ey, sz[e] = ez, count[e] = ec;
-    }
+    if (queued > 0) push_queued(queued), any_contact = true;
     if (!any_contact) continue;
     // px[e] is mass i's position now (sorted this step, one bucket per mass,
     // nothing moved it since): the pushed position is written without reading
