@@ -402,57 +402,75 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
   const double steps = params.simulation_steps;
   const double min_dist2 = min_dist * min_dist;
   const Lanes nothing = Lanes{} - 0.0;  // -0.0 in every lane: x + -0.0 is x, for x = +0.0 too
-  // The vectors with contacts, queued by a branch-free scan and pushed in
-  // their order (the order of the sums): a branch per vector on whether it
-  // holds contacts mispredicts, and each miss cut short the square roots
-  // and divisions in flight.
-  struct ContactVector {
+  // The scan tests 64 vectors of pairs at a time without a branch, marking
+  // in a bit mask those with contacts; only those are then pushed, in order
+  // (the order of the sums). A branch per vector mispredicted, and each miss
+  // cut short the square roots and divisions in flight; a queue with a count
+  // chained every test to the one before.
+  struct PairVector {
     int e, start;
   };
-  constexpr int queue_capacity = 256;
-  ContactVector queue[queue_capacity + 1];  // + 1: the branch-free append writes one past the last
-  int hash_last = 0;  // the bucket's end
-  auto push_queued = [&](int queued) {
-    int current = queue[0].e;
-    double ex = sx[current], ey = sy[current], ez = sz[current], ec = count[current];
-    for (int q = 0; q < queued; ++q) {
-      const auto [e, start] = queue[q];
-      if (e != current) {
-        // e's pushes from the masses before it are in the sums already
-        sx[current] = ex, sy[current] = ey, sz[current] = ez, count[current] = ec;
-        current = e;
-        ex = sx[e], ey = sy[e], ez = sz[e], ec = count[e];
-      }
-      const PairLanes pair = pair_lanes(px, py, pz, key, e, start, hash_last, min_dist2);
-      const unsigned contacts = lane_mask(pair.contact);
-      const Lanes dist = square_root(pair.dist2);
-      const Lanes k = (min_dist - dist) / dist;  // push on e: (pe - pg) k; on g: the opposite
-      const Lanes push_x = pair.contact ? pair.dx * k : nothing;
-      const Lanes push_y = pair.contact ? pair.dy * k : nothing;
-      const Lanes push_z = pair.contact ? pair.dz * k : nothing;
-      ex = add_in_lane_order(ex, push_x), ey = add_in_lane_order(ey, push_y), ez = add_in_lane_order(ez, push_z);
-      ec += std::popcount(contacts);
-      masked_store(sx + start, contacts, masked_load(sx + start, contacts) - push_x);
-      masked_store(sy + start, contacts, masked_load(sy + start, contacts) - push_y);
-      masked_store(sz + start, contacts, masked_load(sz + start, contacts) - push_z);
-      masked_store(count + start, contacts, masked_load(count + start, contacts) + 1.0);
+  constexpr int window = 64;
+  constexpr int small_bucket = 16;  // masses: at most two vectors per mass
+  PairVector tested[window];
+  int last = 0;      // the bucket's end
+  int held = -1;     // the mass whose sums are in registers (-1: none)
+  double hx = 0, hy = 0, hz = 0, hc = 0;
+  auto release = [&] {
+    if (held >= 0) sx[held] = hx, sy[held] = hy, sz[held] = hz, count[held] = hc;
+    held = -1;
+  };
+  auto push = [&](int e, int start) {
+    if (e != held) {
+      release();  // e's pushes from the masses before it are in the sums already
+      held = e, hx = sx[e], hy = sy[e], hz = sz[e], hc = count[e];
     }
-    sx[current] = ex, sy[current] = ey, sz[current] = ez, count[current] = ec;
+    const PairLanes pair = pair_lanes(px, py, pz, key, e, start, last, min_dist2);
+    const unsigned contacts = lane_mask(pair.contact);
+    const Lanes dist = square_root(pair.dist2);
+    const Lanes k = (min_dist - dist) / dist;  // push on e: (pe - pg) k; on g: the opposite
+    const Lanes push_x = pair.contact ? pair.dx * k : nothing;
+    const Lanes push_y = pair.contact ? pair.dy * k : nothing;
+    const Lanes push_z = pair.contact ? pair.dz * k : nothing;
+    hx = add_in_lane_order(hx, push_x), hy = add_in_lane_order(hy, push_y), hz = add_in_lane_order(hz, push_z);
+    hc += std::popcount(contacts);
+    masked_store(sx + start, contacts, masked_load(sx + start, contacts) - push_x);
+    masked_store(sy + start, contacts, masked_load(sy + start, contacts) - push_y);
+    masked_store(sz + start, contacts, masked_load(sz + start, contacts) - push_z);
+    masked_store(count + start, contacts, masked_load(count + start, contacts) + 1.0);
   };
   for (int c = buckets.begin; c < buckets.end; ++c) {
-    const auto [first, last] = hash.crowded_ranges()[c];
-    hash_last = last;
-    for (int q = first; q < last; ++q) sx[q] = sy[q] = sz[q] = count[q] = 0;
-    bool any_contact = false;
-    int queued = 0;
+    const int first = hash.crowded_ranges()[c].begin;
+    last = hash.crowded_ranges()[c].end;
+    if (last - first <= small_bucket) {
+      // most small buckets touch nobody: ORing all their tests says so at
+      // less than the window's cost per test
+      LaneBits any_contact = {};
+      for (int e = first; e < last; ++e)
+        for (int start = e + 1; start < last; start += lane_count)
+          any_contact |= pair_lanes(px, py, pz, key, e, start, last, min_dist2).contact;
+      if (lane_mask(any_contact) == 0) continue;
+    }
+    bool touched = false;  // the bucket's sums are zeroed (it has contacts)
+    std::uint64_t flagged = 0;
+    int t = 0;
+    auto push_flagged = [&] {
+      if (flagged == 0) return;
+      if (!touched) {
+        for (int q = first; q < last; ++q) sx[q] = sy[q] = sz[q] = count[q] = 0;
+        touched = true;
+      }
+      for (; flagged; flagged &= flagged - 1) push(tested[std::countr_zero(flagged)].e, tested[std::countr_zero(flagged)].start);
+    };
     for (int e = first; e < last; ++e)
       for (int start = e + 1; start < last; start += lane_count) {
-        queue[queued] = {e, start};
-        queued += lane_mask(pair_lanes(px, py, pz, key, e, start, last, min_dist2).contact) != 0;
-        if (queued == queue_capacity) push_queued(queued), queued = 0, any_contact = true;
+        tested[t] = {e, start};
+        flagged |= std::uint64_t{lane_mask(pair_lanes(px, py, pz, key, e, start, last, min_dist2).contact) != 0} << t;
+        if (++t == window) push_flagged(), t = 0;
       }
-    if (queued > 0) push_queued(queued), any_contact = true;
-    if (!any_contact) continue;
+    push_flagged();
+    if (!touched) continue;
+    release();
     // px[e] is mass i's position now (sorted this step, one bucket per mass,
     // nothing moved it since): the pushed position is written without reading
     // state.position back, a cache miss per coordinate on a large cloth
