@@ -6,6 +6,7 @@ add_library(clothsim_core
   src/spatial_hash.cpp
   src/step.cpp
   src/fused_forces.cpp
+  src/point_self_collision.cpp
   src/spin_barrier.cpp
   src/wind.cpp
   src/cloth_metrics.cpp

@@ -60,6 +60,18 @@ inline double add_in_lane_order(double s, const Lanes& v) {
   return s;
 }
 
+// Bit l set where lane l is set (all ones): a comparison's lanes as a mask.
+// One instruction with AVX-512DQ; GCC extracts the lanes one by one otherwise.
+[[gnu::always_inline]] inline unsigned lane_mask(const LaneBits& v) {
+#if defined(__AVX512DQ__)
+  return _mm512_movepi64_mask(reinterpret_cast<__m512i>(v));
+#else
+  unsigned bits = 0;
+  for (int l = 0; l < lane_count; ++l) bits |= static_cast<unsigned>(v[l] & 1) << l;
+  return bits;
+#endif
+}
+
 inline double square_root(double v) { return std::sqrt(v); }
 
 // Lane by lane, correctly rounded as std::sqrt.

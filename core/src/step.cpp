@@ -7,21 +7,18 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <string>
 #include <type_traits>
-#if defined(__AVX512DQ__)
-#include <immintrin.h>
-#endif
 
 #include "clothsim/spin_barrier.h"
 #include "clothsim/tearing.h"
 #include "clothsim/wind.h"
 #include "fused_forces.h"
+#include "point_self_collision.h"
 #include "step_formulas.h"
 
 namespace clothsim {
@@ -317,171 +314,8 @@ inline bool over_limit(const double* x, const double* y, const double* z, std::p
   return alive[a] != 0.0 && dx * dx + dy * dy + dz * dz > max_len * max_len;
 }
 
-// The push on i from j is (pi - pj) times this: what brings them min_dist
-// apart, or 0 when they already are (or coincide: no direction to push).
-inline bool in_contact(double dist2, double min_dist) { return (dist2 < min_dist * min_dist) & (dist2 != 0.0); }
-
-inline double push_scale(double dist2, double min_dist) {
-  if (!in_contact(dist2, min_dist)) return 0.0;
-  const double dist = std::sqrt(dist2);
-  return (min_dist - dist) / dist;
-}
-
-// The contact scan below runs over buckets of 2 to 50 masses, too short for
-// the auto-vectoriser, which leaves such loops scalar: it is written in Lanes.
-static_assert(lane_count == SpatialHash::sorted_padding);
-
-// Bit l set where lane l is set (all ones): a comparison's lanes as a mask.
-// One instruction with AVX-512DQ; GCC extracts the lanes one by one otherwise.
-[[gnu::always_inline]] inline unsigned lane_mask(const LaneBits& v) {
-#if defined(__AVX512DQ__)
-  return _mm512_movepi64_mask(reinterpret_cast<__m512i>(v));
-#else
-  unsigned bits = 0;
-  for (int l = 0; l < lane_count; ++l) bits |= static_cast<unsigned>(v[l] & 1) << l;
-  return bits;
-#endif
-}
-
-// The pairs of mass e with masses start .. start + 7 (bucket order, before
-// `last`): their differences pe - p, squared distances, and the lanes that
-// share e's box and are in contact with it (in_contact() lane by lane). Reads
-// a whole vector past `last` (the hash pads its sorted arrays) and masks those lanes off.
-struct PairLanes {
-  Lanes dx, dy, dz, dist2;
-  LaneBits contact;
-};
-
-[[gnu::always_inline]] inline PairLanes pair_lanes(const double* px, const double* py, const double* pz,
-                                                   const CellKey* key, int e, int start, int last,
-                                                   double min_dist2) {
-  const LaneBits lane = {0, 1, 2, 3, 4, 5, 6, 7};
-  Lanes x, y, z;
-  LaneBits k;
-  load_lanes(x, px + start), load_lanes(y, py + start), load_lanes(z, pz + start), load_lanes(k, key + start);
-  PairLanes pair;
-  pair.dx = px[e] - x, pair.dy = py[e] - y, pair.dz = pz[e] - z;
-  pair.dist2 = pair.dx * pair.dx + pair.dy * pair.dy + pair.dz * pair.dz;
-  pair.contact = (pair.dist2 < min_dist2) & (pair.dist2 != 0.0) & (k == static_cast<std::int64_t>(key[e])) &
-                 (lane < last - start);
-  return pair;
-}
-
 void swap_positions(ClothState& state) {
   for (int axis = 0; axis < 3; ++axis) std::swap(state.position[axis], state.last_position[axis]);
-}
-
-// Part 4 over the crowded hash buckets [begin, end) (SpatialHash::crowded_ranges): every pair of masses in one box
-// closer than 2 * thickness pushes both apart; each free mass then moves by
-// the average of its pushes / simulation_steps. All pushes of a bucket are
-// computed before any is applied (Jacobi), and boxes never share masses, so
-// buckets are independent. Pairs run in increasing order, so each mass's
-// pushes add up in the order of its neighbours' indices.
-//
-// Mass e meets its later neighbours a vector of 8 at a time; where a vector
-// holds contacts, their pushes are computed in its lanes (push_scale() lane
-// by lane): each neighbour's own sum takes its push with a masked store, and
-// e's sum adds the lanes left to right (the others hold -0.0, which adds
-// nothing), so every sum is the scalar loop's to the bit. A folded cloth has
-// many contacts per vector, where one at a time the scalar path waited on
-// each square root and division in turn.
-void self_collide_buckets(const ClothModel& model, const SimParams& params, ClothState& state,
-                          StepWorkspace& ws, Range buckets) {
-  const SpatialHash& hash = ws.hash;
-  const int* entries = hash.entries().data();
-  const CellKey* key = hash.sorted_key().data();
-  // positions at build time, in bucket order: a bucket's masses are contiguous
-  const double* __restrict px = hash.sorted_position()[0].data();
-  const double* __restrict py = hash.sorted_position()[1].data();
-  const double* __restrict pz = hash.sorted_position()[2].data();
-  double* __restrict sx = ws.push_sum[0].data();
-  double* __restrict sy = ws.push_sum[1].data();
-  double* __restrict sz = ws.push_sum[2].data();
-  double* __restrict count = ws.push_count.data();
-  const double min_dist = 2.0 * model.thickness;
-  const double steps = params.simulation_steps;
-  const double min_dist2 = min_dist * min_dist;
-  const Lanes nothing = Lanes{} - 0.0;  // -0.0 in every lane: x + -0.0 is x, for x = +0.0 too
-  // The scan tests 64 vectors of pairs at a time without a branch, marking
-  // in a bit mask those with contacts; only those are then pushed, in order
-  // (the order of the sums). A branch per vector mispredicted, and each miss
-  // cut short the square roots and divisions in flight; a queue with a count
-  // chained every test to the one before.
-  struct PairVector {
-    int e, start;
-  };
-  constexpr int window = 64;
-  constexpr int small_bucket = 16;  // masses: at most two vectors per mass
-  PairVector tested[window];
-  int last = 0;      // the bucket's end
-  int held = -1;     // the mass whose sums are in registers (-1: none)
-  double hx = 0, hy = 0, hz = 0, hc = 0;
-  auto release = [&] {
-    if (held >= 0) sx[held] = hx, sy[held] = hy, sz[held] = hz, count[held] = hc;
-    held = -1;
-  };
-  auto push = [&](int e, int start) {
-    if (e != held) {
-      release();  // e's pushes from the masses before it are in the sums already
-      held = e, hx = sx[e], hy = sy[e], hz = sz[e], hc = count[e];
-    }
-    const PairLanes pair = pair_lanes(px, py, pz, key, e, start, last, min_dist2);
-    const unsigned contacts = lane_mask(pair.contact);
-    const Lanes dist = square_root(pair.dist2);
-    const Lanes k = (min_dist - dist) / dist;  // push on e: (pe - pg) k; on g: the opposite
-    const Lanes push_x = pair.contact ? pair.dx * k : nothing;
-    const Lanes push_y = pair.contact ? pair.dy * k : nothing;
-    const Lanes push_z = pair.contact ? pair.dz * k : nothing;
-    hx = add_in_lane_order(hx, push_x), hy = add_in_lane_order(hy, push_y), hz = add_in_lane_order(hz, push_z);
-    hc += std::popcount(contacts);
-    masked_store(sx + start, contacts, masked_load(sx + start, contacts) - push_x);
-    masked_store(sy + start, contacts, masked_load(sy + start, contacts) - push_y);
-    masked_store(sz + start, contacts, masked_load(sz + start, contacts) - push_z);
-    masked_store(count + start, contacts, masked_load(count + start, contacts) + 1.0);
-  };
-  for (int c = buckets.begin; c < buckets.end; ++c) {
-    const int first = hash.crowded_ranges()[c].begin;
-    last = hash.crowded_ranges()[c].end;
-    if (last - first <= small_bucket) {
-      // most small buckets touch nobody: ORing all their tests says so at
-      // less than the window's cost per test
-      LaneBits any_contact = {};
-      for (int e = first; e < last; ++e)
-        for (int start = e + 1; start < last; start += lane_count)
-          any_contact |= pair_lanes(px, py, pz, key, e, start, last, min_dist2).contact;
-      if (lane_mask(any_contact) == 0) continue;
-    }
-    bool touched = false;  // the bucket's sums are zeroed (it has contacts)
-    std::uint64_t flagged = 0;
-    int t = 0;
-    auto push_flagged = [&] {
-      if (flagged == 0) return;
-      if (!touched) {
-        for (int q = first; q < last; ++q) sx[q] = sy[q] = sz[q] = count[q] = 0;
-        touched = true;
-      }
-      for (; flagged; flagged &= flagged - 1) push(tested[std::countr_zero(flagged)].e, tested[std::countr_zero(flagged)].start);
-    };
-    for (int e = first; e < last; ++e)
-      for (int start = e + 1; start < last; start += lane_count) {
-        tested[t] = {e, start};
-        flagged |= std::uint64_t{lane_mask(pair_lanes(px, py, pz, key, e, start, last, min_dist2).contact) != 0} << t;
-        if (++t == window) push_flagged(), t = 0;
-      }
-    push_flagged();
-    if (!touched) continue;
-    release();
-    // px[e] is mass i's position now (sorted this step, one bucket per mass,
-    // nothing moved it since): the pushed position is written without reading
-    // state.position back, a cache miss per coordinate on a large cloth
-    for (int e = first; e < last; ++e) {
-      const int i = entries[e];
-      if (count[e] == 0 || model.pinned[i]) continue;
-      state.position[0][i] = px[e] + sx[e] / count[e] / steps;
-      state.position[1][i] = py[e] + sy[e] / count[e] / steps;
-      state.position[2][i] = pz[e] + sz[e] / count[e] / steps;
-    }
-  }
 }
 
 // A static plane or sphere first picks, 64 masses at a time in a vectorised
@@ -607,10 +441,6 @@ void collide_objects(const ClothModel& model, const Colliders& colliders, ClothS
   collide_range(model, colliders, state, state.time, state.time + dt, {0, model.particle_count});
 }
 
-Vec3 self_collision_push(const Vec3& pi, const Vec3& pj, double thickness) {
-  const Vec3 d = pi - pj;
-  return d * push_scale(d.squaredNorm(), 2.0 * thickness);
-}
 
 namespace {
 
@@ -765,7 +595,7 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
         ws.hash.compute_keys(state.position, box, mine.begin, mine.end);
         barrier.wait([&] { ws.hash.sort(state.position); });
         const SpatialHash::Range crowded = ws.hash.crowded_share(t, team);
-        self_collide_buckets(model, params, state, ws, {crowded.begin, crowded.end});
+        self_collide_buckets(model, params, state, ws, crowded);
         sync(prof.self_collision, [&] {
           // one thread: its contacts chain (Gauss-Seidel)
           if (params.self_collision == SelfCollisionMode::robust) robust_self_collide(model, params, state, ws.robust);

@@ -1,0 +1,205 @@
+#include "point_self_collision.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+#include "lanes.h"
+
+namespace clothsim {
+namespace {
+
+// The push on i from j is (pi - pj) times this: what brings them min_dist
+// apart, or 0 when they already are (or coincide: no direction to push).
+inline double push_scale(double dist2, double min_dist) {
+  if (!((dist2 < min_dist * min_dist) & (dist2 != 0.0))) return 0.0;
+  const double dist = std::sqrt(dist2);
+  return (min_dist - dist) / dist;
+}
+
+// Buckets hold 2 to a few hundred masses, too few per loop for the
+// auto-vectoriser, which leaves such loops scalar: the kernel is written in Lanes.
+static_assert(lane_count == SpatialHash::sorted_padding);
+
+// The hash's arrays in bucket order (positions at build time, keys), so a
+// bucket's masses are contiguous.
+struct Sorted {
+  const double *x, *y, *z;
+  const CellKey* key;
+};
+
+// The pushes summed per hash entry slot, and their counts (doubles: added in
+// vectors like the sums, exactly).
+struct Sums {
+  double *x, *y, *z, *count;
+};
+
+// Up to 8 consecutive masses of a bucket, loaded once (the hash pads its
+// arrays, so a block may run past the last mass: in_bucket masks it).
+struct Block {
+  int begin;
+  Lanes x, y, z;
+  LaneBits key, in_bucket;
+};
+
+const LaneBits lane_index = {0, 1, 2, 3, 4, 5, 6, 7};
+
+Block load_block(const Sorted& s, int begin, int last) {
+  Block b;
+  b.begin = begin;
+  load_lanes(b.x, s.x + begin), load_lanes(b.y, s.y + begin), load_lanes(b.z, s.z + begin);
+  load_lanes(b.key, s.key + begin);
+  b.in_bucket = lane_index < last - begin;
+  return b;
+}
+
+// Mass e with the block's lanes `later` (masses after e): their differences
+// pe - p, squared distances, and the lanes in e's box and in contact with it.
+struct Pairs {
+  Lanes dx, dy, dz, dist2;
+  LaneBits contact;
+};
+
+[[gnu::always_inline]] inline Pairs pairs_with(const Sorted& s, int e, const Block& b, const LaneBits& later,
+                                               double min_dist2) {
+  Pairs p;
+  p.dx = s.x[e] - b.x, p.dy = s.y[e] - b.y, p.dz = s.z[e] - b.z;
+  p.dist2 = p.dx * p.dx + p.dy * p.dy + p.dz * p.dz;
+  p.contact = (p.dist2 < min_dist2) & (p.dist2 != 0.0) & (b.key == static_cast<std::int64_t>(s.key[e])) & later;
+  return p;
+}
+
+// The block's lanes after mass e, itself in the block.
+inline LaneBits after(int e, const Block& b) { return b.in_bucket & (lane_index > e - b.begin); }
+
+// The pushes on e from the block's lanes in contact (push_scale() lane by
+// lane; -0.0 elsewhere), added to e's own sums left to right: x + -0.0 is x,
+// so the sum is the scalar loop's to the bit. Each of those lanes takes the
+// opposite push.
+struct Pushes {
+  Lanes x, y, z;
+  LaneBits contact;
+  unsigned contacts;
+};
+
+[[gnu::always_inline]] inline Pushes push_on(int e, const Pairs& p, double min_dist, const Sums& sums) {
+  const Lanes nothing = Lanes{} - 0.0;
+  const Lanes dist = square_root(p.dist2);
+  const Lanes k = (min_dist - dist) / dist;
+  const Pushes push{p.contact ? p.dx * k : nothing, p.contact ? p.dy * k : nothing, p.contact ? p.dz * k : nothing,
+                    p.contact, lane_mask(p.contact)};
+  sums.x[e] = add_in_lane_order(sums.x[e], push.x), sums.y[e] = add_in_lane_order(sums.y[e], push.y);
+  sums.z[e] = add_in_lane_order(sums.z[e], push.z), sums.count[e] += std::popcount(push.contacts);
+  return push;
+}
+
+// Whether any pair of the bucket [first, last) is in contact: each mass
+// with the vectors of masses after it, all ORed, no branch. Most small
+// buckets touch nobody, and this says so at less than push_bucket's cost per
+// test (a bucket of 9, the usual 3 x 3 masses of a box, takes 8 tests, not 15).
+bool any_contact(const Sorted& s, int first, int last, double min_dist2) {
+  LaneBits any = {};
+  for (int e = first; e < last; ++e)
+    for (int start = e + 1; start < last; start += lane_count) {
+      const Block b = load_block(s, start, last);
+      any |= pairs_with(s, e, b, b.in_bucket, min_dist2).contact;
+    }
+  return lane_mask(any) != 0;
+}
+
+// The pushes of bucket [first, last) into `sums`; false (sums untouched) when
+// it has no contact. Block by block, every earlier mass e meets the block as
+// one vector of pairs, then the block's masses meet the later ones in it.
+// Tests run up to 64 at a time without a branch, marking in a bit mask the
+// vectors with contacts (a branch per vector mispredicted and cut short the
+// square roots and divisions in flight); only those are pushed. So each mass
+// takes its pushes from the masses before it (in its own block's turn), then
+// from those after it, in order: the plain pair loop's order.
+bool push_bucket(const Sorted& s, int first, int last, double min_dist, const Sums& sums) {
+  const double min_dist2 = min_dist * min_dist;
+  bool touched = false;  // the bucket's sums are zeroed
+  auto touch = [&] {
+    if (touched) return;
+    for (int q = first; q < last; ++q) sums.x[q] = sums.y[q] = sums.z[q] = sums.count[q] = 0;
+    touched = true;
+  };
+  constexpr int window = 64;
+  for (int begin = first; begin < last; begin += lane_count) {
+    const Block b = load_block(s, begin, last);
+    // the masses before the block: the block's sums in registers (its slots
+    // are still zero: no push has reached them)
+    Lanes gx = {}, gy = {}, gz = {}, gc = {};
+    bool block_pushed = false;
+    for (int from = first; from < begin; from += window) {
+      std::uint64_t marked = 0;
+      for (int e = from; e < std::min(from + window, begin); ++e)
+        marked |= std::uint64_t{lane_mask(pairs_with(s, e, b, b.in_bucket, min_dist2).contact) != 0} << (e - from);
+      if (marked == 0) continue;
+      touch();
+      block_pushed = true;
+      for (; marked; marked &= marked - 1) {
+        const int e = from + std::countr_zero(marked);
+        const Pushes p = push_on(e, pairs_with(s, e, b, b.in_bucket, min_dist2), min_dist, sums);
+        gx = p.contact ? gx - p.x : gx, gy = p.contact ? gy - p.y : gy, gz = p.contact ? gz - p.z : gz;
+        gc = p.contact ? gc + 1.0 : gc;
+      }
+    }
+    if (block_pushed) {
+      const unsigned lanes = lane_mask(b.in_bucket);
+      masked_store(sums.x + begin, lanes, gx), masked_store(sums.y + begin, lanes, gy);
+      masked_store(sums.z + begin, lanes, gz), masked_store(sums.count + begin, lanes, gc);
+    }
+    // the block's masses with the later ones in it (at most 7 vectors): through memory
+    unsigned marked = 0;
+    for (int e = begin; e < std::min(begin + lane_count, last) - 1; ++e)
+      marked |= unsigned{lane_mask(pairs_with(s, e, b, after(e, b), min_dist2).contact) != 0} << (e - begin);
+    if (marked != 0) touch();
+    for (; marked; marked &= marked - 1) {
+      const int e = begin + std::countr_zero(marked);
+      const Pushes p = push_on(e, pairs_with(s, e, b, after(e, b), min_dist2), min_dist, sums);
+      const unsigned m = p.contacts;
+      masked_store(sums.x + begin, m, masked_load(sums.x + begin, m) - p.x);
+      masked_store(sums.y + begin, m, masked_load(sums.y + begin, m) - p.y);
+      masked_store(sums.z + begin, m, masked_load(sums.z + begin, m) - p.z);
+      masked_store(sums.count + begin, m, masked_load(sums.count + begin, m) + 1.0);
+    }
+  }
+  return touched;
+}
+
+}  // namespace
+
+void self_collide_buckets(const ClothModel& model, const SimParams& params, ClothState& state,
+                          StepWorkspace& ws, SpatialHash::Range buckets) {
+  const SpatialHash& hash = ws.hash;
+  const Sorted s{hash.sorted_position()[0].data(), hash.sorted_position()[1].data(),
+                 hash.sorted_position()[2].data(), hash.sorted_key().data()};
+  const Sums sums{ws.push_sum[0].data(), ws.push_sum[1].data(), ws.push_sum[2].data(), ws.push_count.data()};
+  const int* entries = hash.entries().data();
+  const double min_dist = 2.0 * model.thickness;
+  const double steps = params.simulation_steps;
+  constexpr int small_bucket = 16;  // masses: at most two vectors per mass
+  for (int c = buckets.begin; c < buckets.end; ++c) {
+    const auto [first, last] = hash.crowded_ranges()[c];
+    if (last - first <= small_bucket && !any_contact(s, first, last, min_dist * min_dist)) continue;
+    if (!push_bucket(s, first, last, min_dist, sums)) continue;
+    // s.x[e] is mass i's position now (sorted this step, one bucket per
+    // mass, nothing moved it since): the pushed position is written without
+    // reading state.position back, a cache miss per coordinate on a large cloth
+    for (int e = first; e < last; ++e) {
+      const int i = entries[e];
+      if (sums.count[e] == 0 || model.pinned[i]) continue;
+      state.position[0][i] = s.x[e] + sums.x[e] / sums.count[e] / steps;
+      state.position[1][i] = s.y[e] + sums.y[e] / sums.count[e] / steps;
+      state.position[2][i] = s.z[e] + sums.z[e] / sums.count[e] / steps;
+    }
+  }
+}
+
+Vec3 self_collision_push(const Vec3& pi, const Vec3& pj, double thickness) {
+  const Vec3 d = pi - pj;
+  return d * push_scale(d.squaredNorm(), 2.0 * thickness);
+}
+
+}  // namespace clothsim
