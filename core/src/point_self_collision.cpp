@@ -179,7 +179,7 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
   const int* entries = hash.entries().data();
   const double min_dist = 2.0 * model.thickness;
   const double steps = params.simulation_steps;
-  constexpr int small_bucket = 16;  // masses: at most two vectors per mass
+  constexpr int small_bucket = 32;  // masses (pairs of boxes of 3 x 3 x 2 share buckets of 18, with no contact)
   for (int c = buckets.begin; c < buckets.end; ++c) {
     const auto [first, last] = hash.crowded_ranges()[c];
     if (last - first <= small_bucket && !any_contact(s, first, last, min_dist * min_dist)) continue;
