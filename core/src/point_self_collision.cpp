@@ -179,7 +179,8 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
   const int* entries = hash.entries().data();
   const double min_dist = 2.0 * model.thickness;
   const double steps = params.simulation_steps;
-  constexpr int small_bucket = 32;  // masses (pairs of boxes of 3 x 3 x 2 share buckets of 18, with no contact)
+  // masses: plane 50x50 lying flat has buckets of 18 (two boxes of 3 x 3 hashed together), none in contact
+  constexpr int small_bucket = 32;
   for (int c = buckets.begin; c < buckets.end; ++c) {
     const auto [first, last] = hash.crowded_ranges()[c];
     if (last - first <= small_bucket && !any_contact(s, first, last, min_dist * min_dist)) continue;
