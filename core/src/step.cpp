@@ -297,13 +297,25 @@ void forces_and_verlet_fused(const ClothModel& model, const SimParams& params, C
 // those one by one with over_limit()).
 bool any_may_be_over(const double* __restrict x, const double* __restrict y, const double* __restrict z,
                      std::ptrdiff_t off, const float* __restrict limit_squared, int begin, int end) {
-  // a sum of 0/1 vectorises where a bool does not
-  int over = 0;
-  for (int a = begin; a < end; ++a) {
-    const double dx = x[a - off] - x[a], dy = y[a - off] - y[a], dz = z[a - off] - z[a];
-    over += dx * dx + dy * dy + dz * dz - limit_squared[a] > 0.0;
+  // whole vectors ORed into one mask (a sum of 0/1, as GCC vectorised the
+  // plain loop, ends in a horizontal add per call), then the rest one by one
+  LaneBits over = {};
+  int a = begin;
+  for (; a + lane_count <= end; a += lane_count) {
+    Lanes xa, ya, za, xb, yb, zb;
+    load_lanes(xa, x + a), load_lanes(ya, y + a), load_lanes(za, z + a);
+    load_lanes(xb, x + a - off), load_lanes(yb, y + a - off), load_lanes(zb, z + a - off);
+    FloatLanes limit;
+    load_lanes(limit, limit_squared + a);
+    const Lanes dx = xb - xa, dy = yb - ya, dz = zb - za;
+    over |= dx * dx + dy * dy + dz * dz - __builtin_convertvector(limit, Lanes) > 0.0;
   }
-  return over > 0;
+  bool any = lane_mask(over) != 0;
+  for (; a < end; ++a) {
+    const double dx = x[a - off] - x[a], dy = y[a - off] - y[a], dz = z[a - off] - z[a];
+    any |= dx * dx + dy * dy + dz * dz - limit_squared[a] > 0.0;
+  }
+  return any;
 }
 
 // Whether the intact spring at slot a is longer than 1.1 rest: provot_correct()'s test.
