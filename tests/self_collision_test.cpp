@@ -71,6 +71,23 @@ TEST(SelfCollide, PinnedMassesAndSwitchedOffModeDoNotMove) {
   EXPECT_EQ(t.state.get(2), before.get(2));  // nobody near it
 }
 
+TEST(SelfCollide, ABucketThatTouchedLastStepAndNoLongerDoesMovesNobody) {
+  // the workspace remembers which buckets had a contact (a hint to skip a
+  // scan); the same bucket without one must leave its masses where they are
+  ThreeMasses t;
+  t.place(0, {0.10, 0.5, 0.5});
+  t.place(1, {0.11, 0.5, 0.5});
+  t.place(2, {0.30, 0.5, 0.5});
+  StepWorkspace ws(t.model);
+  self_collide(t.model, t.params, t.state, ws);
+  ASSERT_NE(t.state.position[0][0], 0.10);  // pushed apart: the bucket touched
+  t.place(0, {0.10, 0.5, 0.5});
+  t.place(1, {0.20, 0.5, 0.5});  // same box, 0.1 apart
+  const ClothState before = t.state;
+  self_collide(t.model, t.params, t.state, ws);
+  EXPECT_EQ(t.state, before);
+}
+
 TEST(SelfCollide, MassesInNeighbouringBoxesDoNotInteract) {
   // The assignment's rule: only the same box counts, even when closer than 2 * thickness.
   ThreeMasses t;

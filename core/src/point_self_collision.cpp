@@ -181,10 +181,15 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
   const double steps = params.simulation_steps;
   // masses: plane 50x50 lying flat has buckets of 18 (two boxes of 3 x 3 hashed together), none in contact
   constexpr int small_bucket = 32;
+  // a bucket is mostly the same masses from step to step, and so is whether
+  // it has a contact: a small one that had one skips any_contact(), which would only say so again
+  std::uint8_t* touched_last_step = ws.bucket_touched_last_step.data();
   for (int c = buckets.begin; c < buckets.end; ++c) {
     const auto [first, last] = hash.crowded_ranges()[c];
-    if (last - first <= small_bucket && !any_contact(s, first, last, min_dist * min_dist)) continue;
-    if (!push_bucket(s, first, last, min_dist, sums)) continue;
+    std::uint8_t& touched = touched_last_step[entries[first]];
+    if (last - first <= small_bucket && !touched && !any_contact(s, first, last, min_dist * min_dist)) continue;
+    touched = push_bucket(s, first, last, min_dist, sums);
+    if (!touched) continue;
     // s.x[e] is mass i's position now (sorted this step, one bucket per
     // mass, nothing moved it since): the pushed position is written without
     // reading state.position back, a cache miss per coordinate on a large cloth

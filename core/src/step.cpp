@@ -411,6 +411,7 @@ StepWorkspace::StepWorkspace(const ClothModel& model) : robust(model) {
     for (auto& axis : force) axis.assign(padded, 0.0);
   for (auto& axis : push_sum) axis.assign(model.particle_count, 0.0);
   push_count.assign(model.particle_count, 0);
+  bucket_touched_last_step.assign(model.particle_count, 0);
   hash.reserve(model.particle_count);
   max_threads_ = std::max({omp_get_max_threads(), omp_get_num_procs(), 2});
   // wind: per-triangle thirds, per-mass sums, and the triangles around each mass

@@ -35,6 +35,9 @@ struct StepWorkspace {
   std::vector<int> vertex_triangle_start, vertex_triangles;
   Coords push_sum;                 // m, self-collision pushes summed per hash entry slot
   std::vector<double> push_count;  // pushes per hash entry slot (a double: added in vectors like the sums, exactly)
+  // per mass: 1 when the bucket it came first in had a contact last step
+  // (a hint: such a bucket skips the quick "any contact?" scan)
+  std::vector<std::uint8_t> bucket_touched_last_step;
   SpatialHash hash;
   RobustSelfCollisionWorkspace robust;  // SelfCollisionMode::robust's hash
   StepProfile profile;
