@@ -1,6 +1,7 @@
 #include "point_self_collision.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -168,6 +169,32 @@ bool push_bucket(const Sorted& s, int first, int last, double min_dist, const Su
   return touched;
 }
 
+// The masses of bucket [first, last) that were pushed, each moved by the
+// average of its pushes / steps: the divisions 8 lanes at a time (rounded as
+// one by one). s.x[e] is the mass's position now (sorted this step, one
+// bucket per mass, nothing moved it since), so the new position is written
+// without reading `position` back, a cache miss per coordinate on a large cloth.
+void move_pushed(const Sorted& s, const Sums& sums, const int* entries, const std::uint8_t* pinned, double steps,
+                 int first, int last, const std::array<double*, 3>& position) {
+  for (int begin = first; begin < last; begin += lane_count) {
+    const unsigned in_bucket = lane_mask(lane_index < last - begin);
+    const Lanes count = masked_load(sums.count + begin, in_bucket);
+    unsigned pushed = lane_mask(count != 0.0) & in_bucket;
+    if (pushed == 0) continue;
+    Lanes x, y, z;
+    load_lanes(x, s.x + begin), load_lanes(y, s.y + begin), load_lanes(z, s.z + begin);
+    const Lanes nx = x + masked_load(sums.x + begin, in_bucket) / count / steps;
+    const Lanes ny = y + masked_load(sums.y + begin, in_bucket) / count / steps;
+    const Lanes nz = z + masked_load(sums.z + begin, in_bucket) / count / steps;
+    for (; pushed; pushed &= pushed - 1) {
+      const int l = std::countr_zero(pushed);
+      const int i = entries[begin + l];
+      if (pinned[i]) continue;
+      position[0][i] = nx[l], position[1][i] = ny[l], position[2][i] = nz[l];
+    }
+  }
+}
+
 }  // namespace
 
 void self_collide_buckets(const ClothModel& model, const SimParams& params, ClothState& state,
@@ -184,22 +211,15 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
   // a bucket is mostly the same masses from step to step, and so is whether
   // it has a contact: a small one that had one skips any_contact(), which would only say so again
   std::uint8_t* touched_last_step = ws.bucket_touched_last_step.data();
+  const std::array<double*, 3> position = {state.position[0].data(), state.position[1].data(),
+                                           state.position[2].data()};
   for (int c = buckets.begin; c < buckets.end; ++c) {
     const auto [first, last] = hash.crowded_ranges()[c];
     std::uint8_t& touched = touched_last_step[entries[first]];
     if (last - first <= small_bucket && !touched && !any_contact(s, first, last, min_dist * min_dist)) continue;
     touched = push_bucket(s, first, last, min_dist, sums);
     if (!touched) continue;
-    // s.x[e] is mass i's position now (sorted this step, one bucket per
-    // mass, nothing moved it since): the pushed position is written without
-    // reading state.position back, a cache miss per coordinate on a large cloth
-    for (int e = first; e < last; ++e) {
-      const int i = entries[e];
-      if (sums.count[e] == 0 || model.pinned[i]) continue;
-      state.position[0][i] = s.x[e] + sums.x[e] / sums.count[e] / steps;
-      state.position[1][i] = s.y[e] + sums.y[e] / sums.count[e] / steps;
-      state.position[2][i] = s.z[e] + sums.z[e] / sums.count[e] / steps;
-    }
+    move_pushed(s, sums, entries, model.pinned.data(), steps, first, last, position);
   }
 }
 
