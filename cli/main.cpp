@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   app.add_option("--every", run.export_every, "Export every K-th frame (default 1)");
   app.add_option("--summary", summary_file, "Also write the summary as JSON to this file");
   app.add_flag("--force", run.force, "Allow writing into an existing, non-empty export directory");
-  app.add_option("--threads", run.threads, "Threads for the stepper (default: one below 80,000 masses, all cores above)");
+  app.add_option("--threads", run.threads, "Threads for the stepper (default: one below 20,000 masses, all cores above)");
   app.add_option("--screenshot", screenshot, "Viewer: save a PNG after --frames frames, then exit");
   app.add_option("--keys", keys,
                  "Viewer: scripted key presses 'FRAME:KEY,...' pressed at the start of displayed frame FRAME\n"

@@ -29,11 +29,8 @@ constexpr int parallel_threshold = 1024;
 // With the thread count left to the stepper (StepWorkspace::threads = 0), grids
 // smaller than this run on one thread: on the 2-core machine of
 // docs/performance.md two threads were slower at 50 x 50 and 100 x 100 (each
-// step's positions move between the cores' caches) and, since session 7's
-// faster self-collision (the hash sort stays serial), at 200 x 200 too
-// (0.92-0.93x); even near 280 x 280 (0.90-1.22x), faster at 400 x 400
-// (1.2-1.3x). 80,000 masses: between the last two.
-constexpr int auto_parallel_threshold = 80000;
+// step's positions move between the cores' caches) and faster at 200 x 200.
+constexpr int auto_parallel_threshold = 20000;
 
 using Clock = std::chrono::steady_clock;
 

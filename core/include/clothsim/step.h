@@ -41,7 +41,7 @@ struct StepWorkspace {
   SpatialHash hash;
   RobustSelfCollisionWorkspace robust;  // SelfCollisionMode::robust's hash
   StepProfile profile;
-  // 0: the stepper's choice (one thread below 80,000 masses, else OpenMP's
+  // 0: the stepper's choice (one thread below 20,000 masses, else OpenMP's
   // default); k > 0: k threads (at most max_threads(), one below 1,024 masses)
   int threads = 0;
   int max_threads() const { return max_threads_; }
