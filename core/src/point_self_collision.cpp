@@ -11,12 +11,18 @@
 namespace clothsim {
 namespace {
 
-// The push on i from j is (pi - pj) times this: what brings them min_dist
-// apart, or 0 when they already are (or coincide: no direction to push).
+// The push on i from j, in contact, is (pi - pj) times this: what brings
+// them min_dist apart. One formula for a double and for 8 lanes, so both round alike.
+template <class T>
+T contact_push_scale(const T& dist2, double min_dist) {
+  const T dist = square_root(dist2);
+  return (min_dist - dist) / dist;
+}
+
+// The same, or 0 when they are not in contact (or coincide: no direction to push).
 inline double push_scale(double dist2, double min_dist) {
   if (!((dist2 < min_dist * min_dist) & (dist2 != 0.0))) return 0.0;
-  const double dist = std::sqrt(dist2);
-  return (min_dist - dist) / dist;
+  return contact_push_scale(dist2, min_dist);
 }
 
 // Buckets hold 2 to a few hundred masses, too few per loop for the
@@ -74,8 +80,8 @@ struct Pairs {
 // The block's lanes after mass e, itself in the block.
 inline LaneBits after(int e, const Block& b) { return b.in_bucket & (lane_index > e - b.begin); }
 
-// The pushes on e from the block's lanes in contact (push_scale() lane by
-// lane; -0.0 elsewhere), added to e's own sums left to right: x + -0.0 is x,
+// The pushes on e from the block's lanes in contact (contact_push_scale() in
+// lanes; -0.0 elsewhere), added to e's own sums left to right: x + -0.0 is x,
 // so the sum is the scalar loop's to the bit. Each of those lanes takes the
 // opposite push.
 struct Pushes {
@@ -86,8 +92,7 @@ struct Pushes {
 
 [[gnu::always_inline]] inline Pushes push_on(int e, const Pairs& p, double min_dist, const Sums& sums) {
   const Lanes nothing = Lanes{} - 0.0;
-  const Lanes dist = square_root(p.dist2);
-  const Lanes k = (min_dist - dist) / dist;
+  const Lanes k = contact_push_scale(p.dist2, min_dist);
   const Pushes push{p.contact ? p.dx * k : nothing, p.contact ? p.dy * k : nothing, p.contact ? p.dz * k : nothing,
                     p.contact, lane_mask(p.contact)};
   sums.x[e] = add_in_lane_order(sums.x[e], push.x), sums.y[e] = add_in_lane_order(sums.y[e], push.y);
