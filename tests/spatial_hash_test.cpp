@@ -76,16 +76,37 @@ Coords random_positions(int n, unsigned seed) {
   return pos;
 }
 
-// The sort walks four interleaved quarters of the masses: every mass is
-// listed once, in the bucket of its box, in increasing order within a bucket,
-// with its position and key alongside; for mass counts that do not split
-// evenly, and for fewer masses than quarters.
+// The four phases for every part in turn, each phase for all parts before
+// the next: what `parts` threads with a barrier between phases compute.
+// Returns how many masses count() found in other boxes.
+int build_in_parts(SpatialHash& hash, const Coords& pos, int parts) {
+  int changed = 0;
+  for (int p = 0; p < parts; ++p) changed += hash.count(pos, box, p, parts);
+  for (int p = 0; p < parts; ++p) hash.measure(pos, p, parts);
+  for (int p = 0; p < parts; ++p) hash.place(p, parts);
+  for (int p = 0; p < parts; ++p) hash.scatter(pos, p, parts);
+  return changed;
+}
+
+// Each bucket's masses, by bucket number.
+std::vector<std::vector<int>> bucket_lists(const SpatialHash& hash) {
+  std::vector<std::vector<int>> lists(hash.bucket_count());
+  for (int b = 0; b < hash.bucket_count(); ++b)
+    for (int e = hash.bucket_begin(b); e < hash.bucket_end(b); ++e) lists[b].push_back(hash.entries()[e]);
+  return lists;
+}
+
+// Every mass is listed once, in the bucket of its box, in increasing order
+// within a bucket, with its position and key alongside; built by one part
+// and by three, for mass counts that do not split evenly, and for fewer
+// masses than parts.
 TEST(SpatialHash, EveryMassIsListedOnceInIncreasingOrderWithinItsBucket) {
-  for (const int count : {1, 2, 3, 5, 601}) {
+  for (const int count : {1, 2, 3, 5, 601})
+  for (const int parts : {1, 3}) {
     const Coords pos = random_positions(count, 11);
     SpatialHash hash;
-    hash.reserve(count);
-    hash.build(pos, box);
+    hash.reserve(count, parts);
+    build_in_parts(hash, pos, parts);
     std::vector<int> listed_bucket(count, -1);
     for (int b = 0; b < hash.bucket_count(); ++b) {
       for (int e = hash.bucket_begin(b); e < hash.bucket_end(b); ++e) {
@@ -111,15 +132,37 @@ TEST(SpatialHash, EveryMassIsListedOnceInIncreasingOrderWithinItsBucket) {
   }
 }
 
+// Built by 2, 3 or 8 parts, in any order of part counts from build to build,
+// every bucket lists the same masses in the same order as one part lists
+// them, with their positions and keys alongside.
+TEST(SpatialHash, PartsListEveryBucketAsOnePartDoes) {
+  const int n = 1001;
+  SpatialHash one, split;
+  one.reserve(n);
+  split.reserve(n, 8);
+  unsigned seed = 21;
+  for (const int parts : {2, 3, 8, 1, 3, 3, 2}) {
+    const Coords pos = random_positions(n, seed++);
+    one.build(pos, box);
+    build_in_parts(split, pos, parts);
+    EXPECT_EQ(bucket_lists(split), bucket_lists(one)) << parts << " parts";
+    for (int e = 0; e < n; ++e) {
+      const int i = split.entries()[e];
+      for (int axis = 0; axis < 3; ++axis) ASSERT_EQ(split.sorted_position()[axis][e], pos[axis][i]);
+      ASSERT_EQ(split.sorted_key()[e], cell_key(pos[0][i], pos[1][i], pos[2][i], box));
+    }
+  }
+}
+
+// A rebuild where no mass changed box keeps the buckets and refreshes the
 // A rebuild where no mass changed box keeps the buckets and refreshes the
 // positions; one mass moved to another box makes it sort again.
 TEST(SpatialHash, RebuildWithTheSameBoxesRefreshesPositionsOnly) {
   const int n = 601;
   Coords pos = random_positions(n, 13);
   SpatialHash hash;
-  hash.reserve(n);
-  EXPECT_EQ(hash.compute_keys(pos, box, 0, n), n);  // all new (no build yet)
-  hash.sort(pos);
+  hash.reserve(n, 2);
+  EXPECT_EQ(build_in_parts(hash, pos, 2), n);  // all new (no build yet)
   const std::vector<int> entries = hash.entries();
   // nudge every mass toward the centre of its box: same boxes, new positions
   for (int axis = 0; axis < 3; ++axis)
@@ -127,47 +170,49 @@ TEST(SpatialHash, RebuildWithTheSameBoxesRefreshesPositionsOnly) {
       const double size = box[axis], cell = std::floor(pos[axis][i] / size);
       pos[axis][i] = 0.5 * pos[axis][i] + 0.5 * (cell + 0.5) * size;
     }
-  EXPECT_EQ(hash.compute_keys(pos, box, 0, n / 2) + hash.compute_keys(pos, box, n / 2, n), 0);
-  hash.sort(pos);
+  EXPECT_EQ(build_in_parts(hash, pos, 2), 0);
   EXPECT_EQ(hash.entries(), entries);
   for (int e = 0; e < n; ++e)
     for (int axis = 0; axis < 3; ++axis) EXPECT_EQ(hash.sorted_position()[axis][e], pos[axis][hash.entries()[e]]);
-  // mass 0 into a box of its own, far away: sorted again, in a bucket by itself
-  pos[0][0] = 5.0;
-  EXPECT_EQ(hash.compute_keys(pos, box, 0, n), 1);
-  hash.sort(pos);
+  // mass 600 (part 1's) into a box of its own, far away: both parts sort again, and it is in a bucket by itself
+  pos[0][600] = 5.0;
+  EXPECT_EQ(build_in_parts(hash, pos, 2), 1);
   int listed = 0;
-  hash.for_each_entry_in_box(cell_key(pos[0][0], pos[1][0], pos[2][0], box), [&](int e) {
-    EXPECT_EQ(hash.entries()[e], 0);
+  hash.for_each_entry_in_box(cell_key(pos[0][600], pos[1][600], pos[2][600], box), [&](int e) {
+    EXPECT_EQ(hash.entries()[e], 600);
     EXPECT_EQ(hash.sorted_position()[0][e], 5.0);
     ++listed;
   });
   EXPECT_EQ(listed, 1);
+  EXPECT_NE(hash.entries(), entries);
 }
 
-TEST(SpatialHash, ChangesCountedByEveryKeyPassSinceTheLastSortMakeItSort) {
-  // keys computed twice before one sort: the second pass finds nothing new,
-  // but the first moved a mass, so the sort must not keep the old buckets
+TEST(SpatialHash, OtherPartCountsOrAChangeSinceTheLastBuildMakeItSort) {
   const int n = 601;
   Coords pos = random_positions(n, 17);
-  SpatialHash hash;
-  hash.reserve(n);
-  hash.build(pos, box);
+  SpatialHash hash, one;
+  hash.reserve(n, 3);
+  one.reserve(n);
+  build_in_parts(hash, pos, 3);
+  // no mass moved, but two parts now: their buckets, not the three parts' ones
+  EXPECT_EQ(build_in_parts(hash, pos, 2), 0);
+  one.build(pos, box);
+  EXPECT_EQ(bucket_lists(hash), bucket_lists(one));
+  for (int p = 0; p < 2; ++p) {  // each part's crowded buckets start with one of its masses
+    const SpatialHash::Range part = SpatialHash::part_masses(n, p, 2), crowded = hash.crowded_of(p);
+    for (int c = crowded.begin; c < crowded.end; ++c) {
+      const int first = hash.entries()[hash.crowded_ranges()[c].begin];
+      EXPECT_GE(first, part.begin);
+      EXPECT_LT(first, part.end);
+    }
+  }
+  // keys counted twice before one build: the second count finds nothing new,
+  // but the first moved a mass, so the build must not keep the old buckets
   pos[0][0] = 5.0;
-  EXPECT_EQ(hash.compute_keys(pos, box, 0, n), 1);
-  EXPECT_EQ(hash.compute_keys(pos, box, 0, n), 0);
-  hash.sort(pos);
-  int listed = 0;
-  hash.for_each_entry_in_box(cell_key(pos[0][0], pos[1][0], pos[2][0], box), [&](int e) {
-    EXPECT_EQ(hash.entries()[e], 0);
-    ++listed;
-  });
-  EXPECT_EQ(listed, 1);
-  // and the count starts again: a sort with no change since keeps the buckets
-  const std::vector<int> entries = hash.entries();
-  EXPECT_EQ(hash.compute_keys(pos, box, 0, n), 0);
-  hash.sort(pos);
-  EXPECT_EQ(hash.entries(), entries);
+  EXPECT_EQ(hash.count(pos, box, 0, 1), 1);
+  EXPECT_EQ(build_in_parts(hash, pos, 1), 0);
+  one.build(pos, box);
+  EXPECT_EQ(bucket_lists(hash), bucket_lists(one));
 }
 
 TEST(SpatialHash, RebuildingEmptiesTheBucketsOfTheLastBuild) {
@@ -187,7 +232,7 @@ TEST(SpatialHash, RebuildingEmptiesTheBucketsOfTheLastBuild) {
   EXPECT_EQ(listed, n);
 }
 
-TEST(SpatialHash, CrowdedBucketsAreExactlyThoseWithTwoMassesAndTheSharesCoverThem) {
+TEST(SpatialHash, CrowdedBucketsAreExactlyThoseWithTwoMassesInEveryPart) {
   const int n = 2000;
   const Coords pos = random_positions(n, 5);
   SpatialHash hash;
@@ -195,31 +240,66 @@ TEST(SpatialHash, CrowdedBucketsAreExactlyThoseWithTwoMassesAndTheSharesCoverThe
   hash.build(pos, box);
   using Span = std::pair<int, int>;
   std::vector<Span> want;
-  long long pairs_work = 0;
   for (int b = 0; b < hash.bucket_count(); ++b) {
     const int size = hash.bucket_end(b) - hash.bucket_begin(b);
-    if (size >= 2) want.emplace_back(hash.bucket_begin(b), hash.bucket_end(b)), pairs_work += 1LL * size * size;
+    if (size >= 2) want.emplace_back(hash.bucket_begin(b), hash.bucket_end(b));
   }
   ASSERT_GT(want.size(), 10u);
   std::vector<Span> got;
-  for (int c = 0; c < hash.crowded_count(); ++c) got.emplace_back(hash.crowded_ranges()[c].begin, hash.crowded_ranges()[c].end);
+  for (int c = hash.crowded_of(0).begin; c < hash.crowded_of(0).end; ++c)
+    got.emplace_back(hash.crowded_ranges()[c].begin, hash.crowded_ranges()[c].end);
   std::sort(got.begin(), got.end());
   std::sort(want.begin(), want.end());
   EXPECT_EQ(got, want);
-  // three shares: contiguous, covering every crowded bucket, each with about a third of the work
-  int next = 0;
-  for (int p = 0; p < 3; ++p) {
-    const SpatialHash::Range r = hash.crowded_share(p, 3);
-    EXPECT_EQ(r.begin, next);
-    next = r.end;
-    long long work = 0;
-    for (int c = r.begin; c < r.end; ++c) {
-      const long long size = hash.crowded_ranges()[c].end - hash.crowded_ranges()[c].begin;
-      work += size * size;
+  // built by three parts: their crowded buckets together are the same buckets
+  SpatialHash split;
+  split.reserve(n, 3);
+  build_in_parts(split, pos, 3);
+  std::vector<std::vector<int>> want_lists, got_lists;
+  for (const Span& span : want) want_lists.emplace_back(hash.entries().begin() + span.first, hash.entries().begin() + span.second);
+  for (int p = 0; p < 3; ++p)
+    for (int c = split.crowded_of(p).begin; c < split.crowded_of(p).end; ++c)
+      got_lists.emplace_back(split.entries().begin() + split.crowded_ranges()[c].begin,
+                             split.entries().begin() + split.crowded_ranges()[c].end);
+  std::sort(want_lists.begin(), want_lists.end());
+  std::sort(got_lists.begin(), got_lists.end());
+  EXPECT_EQ(got_lists, want_lists);
+}
+
+// Two shares of three parts' crowded buckets (as when the parts' work is
+// uneven) and three of one part's: every crowded bucket in exactly one share,
+// each share's pairs off its fraction of them by less than the largest bucket's.
+TEST(SpatialHash, SharesCoverEveryCrowdedBucketOnceWithEvenWork) {
+  const int n = 2000;
+  Coords pos = random_positions(n, 5);
+  for (int i = 0; i < n / 3; ++i)  // the first third crowded into a small region: part 0 has most pairs
+    for (auto& axis : pos) axis[i] *= 0.6;
+  for (const auto& [parts, shares] : {std::pair{3, 2}, std::pair{1, 3}}) {
+    SpatialHash hash;
+    hash.reserve(n, parts);
+    build_in_parts(hash, pos, parts);
+    std::vector<int> seen(n, 0);
+    long long total = 0, largest = 0;
+    std::vector<long long> share_work(shares, 0);
+    for (int s = 0; s < shares; ++s) {
+      const SpatialHash::Runs runs = hash.crowded_share(s, shares);
+      for (int k = 0; k < runs.count; ++k)
+        for (int c = runs.run[k].begin; c < runs.run[k].end; ++c) {
+          const auto [first, last] = hash.crowded_ranges()[c];
+          ASSERT_GE(last - first, 2);
+          share_work[s] += 1LL * (last - first) * (last - first);
+          largest = std::max(largest, 1LL * (last - first) * (last - first));
+          for (int e = first; e < last; ++e) ++seen[e];
+        }
+      total += share_work[s];
     }
-    EXPECT_NEAR(static_cast<double>(work), pairs_work / 3.0, pairs_work * 0.1) << "part " << p;
+    for (int b = 0; b < hash.bucket_count(); ++b)
+      for (int e = hash.bucket_begin(b); e < hash.bucket_end(b); ++e)
+        EXPECT_EQ(seen[e], hash.bucket_end(b) - hash.bucket_begin(b) >= 2 ? 1 : 0) << "entry " << e;
+    EXPECT_LT(largest, total / 20);  // (so the bound below says something)
+    for (int s = 0; s < shares; ++s)
+      EXPECT_NEAR(static_cast<double>(share_work[s]), total / double(shares), largest) << parts << " parts, share " << s;
   }
-  EXPECT_EQ(next, hash.crowded_count());
 }
 
 }  // namespace

@@ -409,8 +409,9 @@ StepWorkspace::StepWorkspace(const ClothModel& model) : robust(model) {
   for (auto& axis : push_sum) axis.assign(model.particle_count, 0.0);
   push_count.assign(model.particle_count, 0);
   bucket_touched_last_step.assign(model.particle_count, 0);
-  hash.reserve(model.particle_count);
   max_threads_ = std::max({omp_get_max_threads(), omp_get_num_procs(), 2});
+  // a part per thread, up to parts_limit: each part's tables take 12 to 16 bytes per mass
+  hash.reserve(model.particle_count, std::min(max_threads_, SpatialHash::parts_limit));
   // wind: per-triangle thirds, per-mass sums, and the triangles around each mass
   const int tris = static_cast<int>(model.triangles.size());
   for (auto& axis : triangle_wind_force) axis.assign(tris, 0.0);
@@ -445,7 +446,7 @@ void integrate_verlet(const ClothModel& model, const SimParams& params, ClothSta
 void self_collide(const ClothModel& model, const SimParams& params, ClothState& state, StepWorkspace& ws) {
   if (params.self_collision == SelfCollisionMode::off) return;
   ws.hash.build(state.position, model.hash_box_size());
-  self_collide_buckets(model, params, state, ws, {0, ws.hash.crowded_count()});
+  self_collide_buckets(model, params, state, ws, ws.hash.crowded_of(0));
   if (params.self_collision == SelfCollisionMode::robust) robust_self_collide(model, params, state, ws.robust);
 }
 
@@ -602,13 +603,21 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
       }
       // keep masses of the cloth apart
       if (self_collision) {
-        // boxes and buckets in parallel; the counting sort on the last thread
-        // to arrive: split, its threads write next to each other in every
-        // bucket, and it took 3x as long on two threads as on one
-        ws.hash.compute_keys(state.position, box, mine.begin, mine.end);
-        barrier.wait([&] { ws.hash.sort(state.position); });
-        const SpatialHash::Range crowded = ws.hash.crowded_share(t, team);
-        self_collide_buckets(model, params, state, ws, crowded);
+        // the counting sort by parts, a part per thread (up to the hash's
+        // parts): each lists its own masses and takes the buckets whose
+        // first mass is its own; then the buckets shared out by their pairs
+        const int parts = std::min(team, ws.hash.max_parts());
+        const bool sorts = t < parts;
+        if (sorts) ws.hash.count(state.position, box, t, parts);
+        barrier.wait();
+        if (sorts) ws.hash.measure(state.position, t, parts);
+        barrier.wait();
+        if (sorts) ws.hash.place(t, parts);
+        barrier.wait();
+        if (sorts) ws.hash.scatter(state.position, t, parts);
+        barrier.wait();
+        const SpatialHash::Runs runs = ws.hash.crowded_share(t, team);
+        for (int k = 0; k < runs.count; ++k) self_collide_buckets(model, params, state, ws, runs.run[k]);
         sync(prof.self_collision, [&] {
           // one thread: its contacts chain (Gauss-Seidel)
           if (params.self_collision == SelfCollisionMode::robust) robust_self_collide(model, params, state, ws.robust);
