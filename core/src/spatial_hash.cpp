@@ -90,6 +90,7 @@ void SpatialHash::reserve(int particle_count, int max_parts) {
   parts_.assign(parts, Part{});
   for (Part& part : parts_) {
     part.count.assign(buckets, 0);
+    part.cursor.assign(buckets, 0);
     part.touched.assign(particle_count, 0);
     part.owned.assign(particle_count, 0);
   }
@@ -101,19 +102,24 @@ SpatialHash::Range SpatialHash::part_masses(int particle_count, int part, int pa
   return {cut(part), cut(part + 1)};
 }
 
+void SpatialHash::clear_counts(Part& part) {
+  // its touched buckets are its only non-zero counts
+  for (int k = 0; k < part.touched_count; ++k) part.count[part.touched[k]] = 0;
+  part.touched_count = 0;
+  part.counted_parts = 0;
+}
+
 int SpatialHash::count(const Coords& position, const Vec3& box_size, int part, int parts) {
-  // the counts of the last build: its parts' touched buckets are their only non-zero ones
-  for (int u = part; u < built_parts_; u += parts) {
-    Part& old = parts_[u];
-    for (int k = 0; k < old.touched_count; ++k) old.count[old.touched[k]] = 0;
-    old.touched_count = 0;
-  }
+  // the counts of a last build with more parts, emptied by the part that takes them over
+  for (int u = part + parts; u < built_parts_; u += parts) clear_counts(parts_[u]);
   const Range mine = part_masses(particle_count_, part, parts);
   Part& me = parts_[part];
   const int changed = keys_and_buckets(position[0].data(), position[1].data(), position[2].data(), box_size.x(),
                                        box_size.y(), box_size.z(), mask_, key_.data(), bucket_of_.data(),
                                        mine.begin, mine.end);
   me.changed += changed;
+  if (changed == 0 && me.counted_parts == parts) return 0;  // the same masses in the same boxes: the same counts
+  clear_counts(me);
   int* count = me.count.data();
   int* touched = me.touched.data();
   int used = 0;
@@ -123,6 +129,7 @@ int SpatialHash::count(const Coords& position, const Vec3& box_size, int part, i
     used += count[b]++ == 0;  // branch-free append of a bucket new to this part
   }
   me.touched_count = used;
+  me.counted_parts = parts;
   return changed;
 }
 
@@ -176,13 +183,10 @@ void SpatialHash::place(int part, int parts) {
   for (int k = 0; k < me.owned_count; ++k) {
     const int b = me.owned[k];
     const int start = running;
-    // each part's masses after those of the parts before; counts become write cursors
+    // each part's masses after those of the parts before
     for (int u = part; u < parts; ++u) {
-      int& count = parts_[u].count[b];
-      if (count == 0) continue;  // (a part's counts stay 0 outside its touched buckets)
-      const int c = count;
-      count = running;
-      running += c;
+      parts_[u].cursor[b] = running;
+      running += parts_[u].count[b];
     }
     bucket_begin_[b] = start;
     bucket_end_[b] = running;
@@ -198,7 +202,7 @@ void SpatialHash::scatter(const Coords& position, int part, int parts) {
   Part& me = parts_[part];
   if (me.refresh_only) return;
   const Range mine = part_masses(particle_count_, part, parts);
-  int* cursor = me.count.data();
+  int* cursor = me.cursor.data();
   const std::uint32_t* bucket = bucket_of_.data();
   const CellKey* key = key_.data();
   const double *x = position[0].data(), *y = position[1].data(), *z = position[2].data();

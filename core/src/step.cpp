@@ -410,7 +410,7 @@ StepWorkspace::StepWorkspace(const ClothModel& model) : robust(model) {
   push_count.assign(model.particle_count, 0);
   bucket_touched_last_step.assign(model.particle_count, 0);
   max_threads_ = std::max({omp_get_max_threads(), omp_get_num_procs(), 2});
-  // a part per thread, up to parts_limit: each part's tables take 12 to 16 bytes per mass
+  // a part per thread, up to parts_limit
   hash.reserve(model.particle_count, std::min(max_threads_, SpatialHash::parts_limit));
   // wind: per-triangle thirds, per-mass sums, and the triangles around each mass
   const int tris = static_cast<int>(model.triangles.size());

@@ -26,7 +26,8 @@ class SpatialHash {
     int begin, end;
   };
   // Sizes the arrays for `particle_count` masses, built by up to `max_parts`
-  // threads at once (at most parts_limit); building then allocates nothing.
+  // threads at once (at most parts_limit; each part's tables take 16 to 24
+  // bytes per mass); building then allocates nothing.
   void reserve(int particle_count, int max_parts = 1);
   int max_parts() const { return static_cast<int>(parts_.size()); }
 
@@ -112,10 +113,12 @@ class SpatialHash {
 
   // One part's tables and lists.
   struct Part {
-    std::vector<int> count;    // per bucket: this part's masses in it, then its write cursor (0 where unused)
+    std::vector<int> count;    // per bucket: this part's masses in it (0 where it has none)
+    std::vector<int> cursor;   // per bucket: where scatter() writes its next mass (set by place() where count > 0)
     std::vector<int> touched;  // the buckets its masses are in, in order of first use, touched_count of them
     std::vector<int> owned;    // its buckets (first mass its own), owned_count of them
     int touched_count = 0, owned_count = 0;
+    int counted_parts = 0;     // the parts of its last count (0: its counts are empty)
     int changed = 0;           // its masses that changed box since the last build
     int size = 0;              // masses in its buckets
     int crowded_count = 0;     // its crowded buckets, listed in crowded_ from part_masses().begin
@@ -134,6 +137,7 @@ class SpatialHash {
   // per part, from part_masses().begin + part: [k] = sum of size^2 of its first k crowded buckets
   std::vector<long long> crowded_work_;
   std::vector<Part> parts_;
+  void clear_counts(Part& part);
   int built_parts_ = 0;             // the parts of the last build (0: none since reserve)
 };
 
