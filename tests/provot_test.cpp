@@ -59,39 +59,43 @@ TEST(Provot, EnforcedOnEverySpringOfAStretchedCloth) {
 
 TEST(Provot, TwoThreadsGiveTheOneThreadBitsOnAStretchedCloth) {
   // Every spring 1.3x its rest length, jittered: Provot corrects nearly all of
-  // them, across the seam between the two threads' masses too, where each
-  // correction depends on the ones before it (a parallel Provot must keep
-  // that order: docs/performance.md, session 5).
-  ClothSpec spec;
-  spec.num_width_points = spec.num_height_points = 40;  // 1,600 masses: the threaded path
-  spec.pinned = {{0, 0}, {39, 0}};
-  const ClothModel model = build_cloth_model(spec);
-  ClothState stretched = model.initial_state();
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> jitter(-0.002, 0.002);
-  for (int i = 0; i < model.particle_count; ++i) {
-    const Vec3 p = 1.3 * model.rest_position[i] + Vec3(jitter(rng), jitter(rng), jitter(rng));
-    for (int axis = 0; axis < 3; ++axis) stretched.position[axis][i] = stretched.last_position[axis][i] = p[axis];
+  // them, where each correction depends on the ones before it along its chain
+  // of springs. Two threads share each family's chains out (rows, columns,
+  // diagonals: step.cpp's provot_family_part), on a square cloth and on wide
+  // and tall ones, where the diagonals' shares are cut unevenly.
+  for (const auto& [w, h] : {std::pair{40, 40}, std::pair{61, 29}, std::pair{23, 70}}) {
+    ClothSpec spec;
+    spec.num_width_points = w;  // 1,500 masses or more: the threaded path
+    spec.num_height_points = h;
+    spec.pinned = {{0, 0}, {w - 1, 0}};
+    const ClothModel model = build_cloth_model(spec);
+    ClothState stretched = model.initial_state();
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> jitter(-0.002, 0.002);
+    for (int i = 0; i < model.particle_count; ++i) {
+      const Vec3 p = 1.3 * model.rest_position[i] + Vec3(jitter(rng), jitter(rng), jitter(rng));
+      for (int axis = 0; axis < 3; ++axis) stretched.position[axis][i] = stretched.last_position[axis][i] = p[axis];
+    }
+    SimParams params;
+    params.self_collision = SelfCollisionMode::off;
+    const Colliders none;
+    ClothState one = stretched, two = stretched;
+    StepWorkspace ws_one(model), ws_two(model);
+    ws_one.threads = 1;
+    ws_two.threads = 2;
+    for (int k = 0; k < 3; ++k) {
+      step(model, none, params, one, ws_one);
+      step(model, none, params, two, ws_two);
+    }
+    EXPECT_TRUE(one == two) << w << " x " << h;
+    // the first step's Provot had nearly every spring to correct
+    std::size_t over = 0;
+    for (std::size_t k = 0; k < model.spring_count(); ++k) {
+      const double len = (stretched.get(model.spring_a[k]) - stretched.get(model.spring_b[k])).norm();
+      over += len > 1.1 * model.spring_rest_length[k];
+    }
+    EXPECT_GT(over, model.spring_count() * 95 / 100);
   }
-  SimParams params;
-  params.self_collision = SelfCollisionMode::off;
-  const Colliders none;
-  ClothState one = stretched, two = stretched;
-  StepWorkspace ws_one(model), ws_two(model);
-  ws_one.threads = 1;
-  ws_two.threads = 2;
-  for (int k = 0; k < 3; ++k) {
-    step(model, none, params, one, ws_one);
-    step(model, none, params, two, ws_two);
-  }
-  EXPECT_TRUE(one == two);
-  // the first step's Provot had nearly every spring to correct
-  std::size_t over = 0;
-  for (std::size_t k = 0; k < model.spring_count(); ++k) {
-    const double len = (stretched.get(model.spring_a[k]) - stretched.get(model.spring_b[k])).norm();
-    over += len > 1.1 * model.spring_rest_length[k];
-  }
-  EXPECT_GT(over, model.spring_count() * 95 / 100);
 }
 
 }  // namespace

@@ -483,42 +483,83 @@ void provot_correct(Vec3& pa, bool a_pinned, Vec3& pb, bool b_pinned, double res
   correct_spring(pa, a_pinned, pb, b_pinned, rest_length);
 }
 
-void enforce_provot(const ClothModel& model, ClothState& state) {
-  // Sequential in spring order (Gauss-Seidel), as the original: each
-  // correction sees the ones before it. Every intact spring, enabled or not.
-  // Springs are checked 64, then 8 at a time in vectorised passes (against
-  // provot_limit_squared alone), each made when the sweep reaches them; only
-  // a group of 8 that may hold a spring over its limit is walked one by one.
-  // A skipped spring is under its limit with the positions it has when its
-  // turn comes, so skipping it changes nothing.
+namespace {
+
+// The Provot sweep over one family's slots [begin, end), in order. Springs
+// are checked 64, then 8 at a time in vectorised passes (against
+// provot_limit_squared alone), each made when the sweep reaches them; only
+// a group of 8 that may hold a spring over its limit is walked one by one.
+// A skipped spring is under its limit with the positions it has when its
+// turn comes, so skipping it changes nothing.
+void provot_sweep(const ClothModel& model, ClothState& state, int family, int begin, int end) {
   constexpr int chunk = 64, group = 8;
   double* x = state.position[0].data();
   double* y = state.position[1].data();
   double* z = state.position[2].data();
-  const int n = model.particle_count;
-  for (const SpringFamily& fam : model.spring_families) {
-    const std::ptrdiff_t off = fam.offset;
-    const float* limit_squared = fam.provot_limit_squared.data();
-    const double* rest = fam.rest_length.data();
-    const float* alive = state.spring_alive[&fam - model.spring_families.data()].data();  // torn: not held
-    auto may_be_over = [&](int begin, int end) { return any_may_be_over(x, y, z, off, limit_squared, begin, end); };
-    for (int c = static_cast<int>(off); c < n; c += chunk) {
-      const int c_end = std::min(c + chunk, n);
-      if (!may_be_over(c, c_end)) continue;
-      for (int g = c; g < c_end; g += group) {
-        const int g_end = std::min(g + group, c_end);
-        if (!may_be_over(g, g_end)) continue;
-        for (int a = g; a < g_end; ++a) {
-          if (!over_limit(x, y, z, off, rest, alive, a)) continue;
-          const int b = static_cast<int>(a - off);
-          Vec3 pa(x[a], y[a], z[a]), pb(x[b], y[b], z[b]);
-          correct_spring(pa, model.pinned[a], pb, model.pinned[b], rest[a]);
-          x[a] = pa.x(), y[a] = pa.y(), z[a] = pa.z();
-          x[b] = pb.x(), y[b] = pb.y(), z[b] = pb.z();
-        }
+  const SpringFamily& fam = model.spring_families[family];
+  const std::ptrdiff_t off = fam.offset;
+  const float* limit_squared = fam.provot_limit_squared.data();
+  const double* rest = fam.rest_length.data();
+  const float* alive = state.spring_alive[family].data();  // torn: not held
+  auto may_be_over = [&](int b, int e) { return any_may_be_over(x, y, z, off, limit_squared, b, e); };
+  for (int c = std::max(begin, static_cast<int>(off)); c < end; c += chunk) {
+    const int c_end = std::min(c + chunk, end);
+    if (!may_be_over(c, c_end)) continue;
+    for (int g = c; g < c_end; g += group) {
+      const int g_end = std::min(g + group, c_end);
+      if (!may_be_over(g, g_end)) continue;
+      for (int a = g; a < g_end; ++a) {
+        if (!over_limit(x, y, z, off, rest, alive, a)) continue;
+        const int b = static_cast<int>(a - off);
+        Vec3 pa(x[a], y[a], z[a]), pb(x[b], y[b], z[b]);
+        correct_spring(pa, model.pinned[a], pb, model.pinned[b], rest[a]);
+        x[a] = pa.x(), y[a] = pa.y(), z[a] = pa.z();
+        x[b] = pb.x(), y[b] = pb.y(), z[b] = pb.z();
       }
     }
   }
+}
+
+// Part `part` of `parts` of one family's Provot sweep. A family's springs
+// form chains (each spring's end b is the end a of the one before it along
+// dx, dy), and a correction moves only masses of its own chain, so chains
+// may be swept apart and in any order between them, each in slot order, with
+// the same result as the whole family in slot order. A part takes whole
+// chains: the rows for a family along rows (dy = 0), else the chains whose
+// column at row 0, x - y dx / dy, is in its share; in each row its slots
+// are then one run, swept in order.
+void provot_family_part(const ClothModel& model, ClothState& state, int family, int part, int parts) {
+  const SpringFamily& fam = model.spring_families[family];
+  const int w = model.num_width_points, h = model.num_height_points;
+  auto cut = [&](int count, int k) { return static_cast<int>(static_cast<long long>(count) * k / parts); };
+  if (fam.dy == 0) {
+    provot_sweep(model, state, family, model.index(0, cut(h, part)), model.index(0, cut(h, part + 1)));
+    return;
+  }
+  const int slope = fam.dx / fam.dy;  // -1, 0 or 1 (family_shapes): x - y slope is constant along a chain
+  const int lowest = -std::max(0, (h - 1) * slope), highest = (w - 1) - std::min(0, (h - 1) * slope);
+  const int chains = highest - lowest + 1;
+  const int first = lowest + cut(chains, part), past = lowest + cut(chains, part + 1);
+  for (int row = 0; row < h; ++row) {
+    const int x0 = std::clamp(first + row * slope, 0, w), x1 = std::clamp(past + row * slope, 0, w);
+    if (x0 < x1) provot_sweep(model, state, family, model.index(x0, row), model.index(0, row) + x1);
+  }
+}
+
+// Whether provot_family_part() can split every family into chains: each
+// family steps 0 or as many columns as rows.
+bool provot_splits(const ClothModel& model) {
+  for (const SpringFamily& fam : model.spring_families)
+    if (fam.dy != 0 && fam.dx % fam.dy != 0) return false;
+  return true;
+}
+
+}  // namespace
+
+void enforce_provot(const ClothModel& model, ClothState& state) {
+  // Sequential in spring order (Gauss-Seidel), as the original: each
+  // correction sees the ones before it. Every intact spring, enabled or not.
+  for (int f = 0; f < spring_family_count; ++f) provot_sweep(model, state, f, 0, model.particle_count);
 }
 
 Instability check_stability(const ClothModel& model, const ClothState& state) {
@@ -570,6 +611,7 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
     const Range mine = share(n, t, team);
     const Range my_triangles = share(triangle_count, t, team);
     const bool fused = fusable(model, params, lead, team);
+    const bool provot_by_parts = team > 1 && provot_splits(model);
     // Waits for every thread, then books the time since the last booking (plus `then`'s own time) to `slot`.
     auto sync = [&](double& slot, auto&& then) {
       barrier.wait([&] {
@@ -608,14 +650,15 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
         // first mass is its own; then the buckets shared out by their pairs
         const int parts = std::min(team, ws.hash.max_parts());
         const bool sorts = t < parts;
+        auto meet = [&] { if (team > 1) barrier.wait(); };  // (one thread: nobody to meet)
         if (sorts) ws.hash.count(state.position, box, t, parts);
-        barrier.wait();
+        meet();
         if (sorts) ws.hash.measure(state.position, t, parts);
-        barrier.wait();
+        meet();
         if (sorts) ws.hash.place(t, parts);
-        barrier.wait();
+        meet();
         if (sorts) ws.hash.scatter(state.position, t, parts);
-        barrier.wait();
+        meet();
         const SpatialHash::Runs runs = ws.hash.crowded_share(t, team);
         for (int k = 0; k < runs.count; ++k) self_collide_buckets(model, params, state, ws, runs.run[k]);
         sync(prof.self_collision, [&] {
@@ -625,18 +668,30 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
       }
       // push masses out of the colliders, at their poses over this step (state.time is its start)
       collide_range(model, colliders, state, state.time, state.time + params.dt(), mine);
-      // then, on the last thread to get here: springs past the tear limit break
-      // (docs/tearing.md), then no spring longer than 1.1 rest length
-      // (sequential, see enforce_provot)
-      barrier.wait([&] {
-        prof.colliders += seconds_since(mark);
-        if (params.tearing()) tear_springs(model, params, state);
-        enforce_provot(model, state);
+      // then, on the last thread to get here: springs past the tear limit
+      // break (docs/tearing.md); then no spring longer than 1.1 rest length,
+      // family by family, each family's chains shared out (provot_family_part)
+      auto end_step = [&] {
         state.time += params.dt();
         ++state.step_count;
         ++prof.steps;
         prof.provot += seconds_since(mark);
+      };
+      barrier.wait([&] {
+        prof.colliders += seconds_since(mark);
+        if (params.tearing()) tear_springs(model, params, state);
+        if (provot_by_parts) return;
+        enforce_provot(model, state);
+        end_step();
       });
+      if (provot_by_parts)
+        for (int f = 0; f < spring_family_count; ++f) {
+          provot_family_part(model, state, f, t, team);
+          if (f + 1 < spring_family_count)
+            barrier.wait();
+          else
+            barrier.wait(end_step);
+        }
     }
   }
 }
