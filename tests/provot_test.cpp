@@ -61,8 +61,9 @@ TEST(Provot, TwoThreadsGiveTheOneThreadBitsOnAStretchedCloth) {
   // Every spring 1.3x its rest length, jittered: Provot corrects nearly all of
   // them, where each correction depends on the ones before it along its chain
   // of springs. Two threads share each family's chains out (rows, columns,
-  // diagonals: step.cpp's provot_family_part), on a square cloth and on wide
-  // and tall ones, where the diagonals' shares are cut unevenly.
+  // diagonals: step.cpp's provot_family_part) once a step has corrected more
+  // than 1 in 20 springs, on a square cloth and on wide and tall ones, where
+  // the diagonals' shares are cut unevenly.
   for (const auto& [w, h] : {std::pair{40, 40}, std::pair{61, 29}, std::pair{23, 70}}) {
     ClothSpec spec;
     spec.num_width_points = w;  // 1,500 masses or more: the threaded path
@@ -86,6 +87,11 @@ TEST(Provot, TwoThreadsGiveTheOneThreadBitsOnAStretchedCloth) {
     for (int k = 0; k < 3; ++k) {
       step(model, none, params, one, ws_one);
       step(model, none, params, two, ws_two);
+      EXPECT_EQ(ws_two.provot_corrections, ws_one.provot_corrections);
+      // more than 1 in 20 corrected: the next step's Provot is shared by the two threads
+      if (k < 2) {
+        EXPECT_GT(static_cast<std::size_t>(ws_two.provot_corrections) * 20, model.spring_count());
+      }
     }
     EXPECT_TRUE(one == two) << w << " x " << h;
     // the first step's Provot had nearly every spring to correct

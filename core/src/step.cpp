@@ -7,6 +7,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -490,8 +491,8 @@ namespace {
 // provot_limit_squared alone), each made when the sweep reaches them; only
 // a group of 8 that may hold a spring over its limit is walked one by one.
 // A skipped spring is under its limit with the positions it has when its
-// turn comes, so skipping it changes nothing.
-void provot_sweep(const ClothModel& model, ClothState& state, int family, int begin, int end) {
+// turn comes, so skipping it changes nothing. Returns the springs it corrected.
+int provot_sweep(const ClothModel& model, ClothState& state, int family, int begin, int end) {
   constexpr int chunk = 64, group = 8;
   double* x = state.position[0].data();
   double* y = state.position[1].data();
@@ -502,6 +503,7 @@ void provot_sweep(const ClothModel& model, ClothState& state, int family, int be
   const double* rest = fam.rest_length.data();
   const float* alive = state.spring_alive[family].data();  // torn: not held
   auto may_be_over = [&](int b, int e) { return any_may_be_over(x, y, z, off, limit_squared, b, e); };
+  int corrected = 0;
   for (int c = std::max(begin, static_cast<int>(off)); c < end; c += chunk) {
     const int c_end = std::min(c + chunk, end);
     if (!may_be_over(c, c_end)) continue;
@@ -515,9 +517,11 @@ void provot_sweep(const ClothModel& model, ClothState& state, int family, int be
         correct_spring(pa, model.pinned[a], pb, model.pinned[b], rest[a]);
         x[a] = pa.x(), y[a] = pa.y(), z[a] = pa.z();
         x[b] = pb.x(), y[b] = pb.y(), z[b] = pb.z();
+        ++corrected;
       }
     }
   }
+  return corrected;
 }
 
 // Part `part` of `parts` of one family's Provot sweep. A family's springs
@@ -528,22 +532,22 @@ void provot_sweep(const ClothModel& model, ClothState& state, int family, int be
 // chains: the rows for a family along rows (dy = 0), else the chains whose
 // column at row 0, x - y dx / dy, is in its share; in each row its slots
 // are then one run, swept in order.
-void provot_family_part(const ClothModel& model, ClothState& state, int family, int part, int parts) {
+// Returns the springs it corrected.
+int provot_family_part(const ClothModel& model, ClothState& state, int family, int part, int parts) {
   const SpringFamily& fam = model.spring_families[family];
   const int w = model.num_width_points, h = model.num_height_points;
   auto cut = [&](int count, int k) { return static_cast<int>(static_cast<long long>(count) * k / parts); };
-  if (fam.dy == 0) {
-    provot_sweep(model, state, family, model.index(0, cut(h, part)), model.index(0, cut(h, part + 1)));
-    return;
-  }
+  if (fam.dy == 0) return provot_sweep(model, state, family, model.index(0, cut(h, part)), model.index(0, cut(h, part + 1)));
   const int slope = fam.dx / fam.dy;  // -1, 0 or 1 (family_shapes): x - y slope is constant along a chain
   const int lowest = -std::max(0, (h - 1) * slope), highest = (w - 1) - std::min(0, (h - 1) * slope);
   const int chains = highest - lowest + 1;
   const int first = lowest + cut(chains, part), past = lowest + cut(chains, part + 1);
+  int corrected = 0;
   for (int row = 0; row < h; ++row) {
     const int x0 = std::clamp(first + row * slope, 0, w), x1 = std::clamp(past + row * slope, 0, w);
-    if (x0 < x1) provot_sweep(model, state, family, model.index(x0, row), model.index(0, row) + x1);
+    if (x0 < x1) corrected += provot_sweep(model, state, family, model.index(x0, row), model.index(0, row) + x1);
   }
+  return corrected;
 }
 
 // Whether provot_family_part() can split every family into chains: each
@@ -556,10 +560,12 @@ bool provot_splits(const ClothModel& model) {
 
 }  // namespace
 
-void enforce_provot(const ClothModel& model, ClothState& state) {
+int enforce_provot(const ClothModel& model, ClothState& state) {
   // Sequential in spring order (Gauss-Seidel), as the original: each
   // correction sees the ones before it. Every intact spring, enabled or not.
-  for (int f = 0; f < spring_family_count; ++f) provot_sweep(model, state, f, 0, model.particle_count);
+  int corrected = 0;
+  for (int f = 0; f < spring_family_count; ++f) corrected += provot_sweep(model, state, f, 0, model.particle_count);
+  return corrected;
 }
 
 Instability check_stability(const ClothModel& model, const ClothState& state) {
@@ -603,6 +609,7 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
   // while the others wait: the time since the previous booking.
   Clock::time_point mark = Clock::now();
   double interleaved_force_time = 0.0;  // thread 0's, booked as forces rather than integrate
+  std::atomic<int> provot_corrected{0};  // this step's, summed over the threads sharing Provot
 #pragma omp parallel num_threads(threads)
   {
 #pragma omp single
@@ -611,7 +618,6 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
     const Range mine = share(n, t, team);
     const Range my_triangles = share(triangle_count, t, team);
     const bool fused = fusable(model, params, lead, team);
-    const bool provot_by_parts = team > 1 && provot_splits(model);
     // Waits for every thread, then books the time since the last booking (plus `then`'s own time) to `slot`.
     auto sync = [&](double& slot, auto&& then) {
       barrier.wait([&] {
@@ -670,8 +676,16 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
       collide_range(model, colliders, state, state.time, state.time + params.dt(), mine);
       // then, on the last thread to get here: springs past the tear limit
       // break (docs/tearing.md); then no spring longer than 1.1 rest length,
-      // family by family, each family's chains shared out (provot_family_part)
-      auto end_step = [&] {
+      // with the sequential pass's bits either way: where the last step
+      // corrected more than 1 in 20 springs (the 400x400 seed scene corrects
+      // 42%, the others 0.2-1.2%) every thread sweeps its share of each
+      // family's chains (provot_family_part); otherwise one thread sweeps
+      // them all (sharing the chains there moved more data between the cores
+      // than it saved).
+      const bool stormy = static_cast<std::size_t>(ws.provot_corrections) * 20 > model.spring_count();
+      const bool chains_shared = team > 1 && stormy && provot_splits(model);
+      auto end_step = [&](int corrected) {
+        ws.provot_corrections = corrected;
         state.time += params.dt();
         ++state.step_count;
         ++prof.steps;
@@ -680,17 +694,15 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
       barrier.wait([&] {
         prof.colliders += seconds_since(mark);
         if (params.tearing()) tear_springs(model, params, state);
-        if (provot_by_parts) return;
-        enforce_provot(model, state);
-        end_step();
+        if (!chains_shared) end_step(enforce_provot(model, state));
       });
-      if (provot_by_parts)
+      if (chains_shared)
         for (int f = 0; f < spring_family_count; ++f) {
-          provot_family_part(model, state, f, t, team);
+          provot_corrected.fetch_add(provot_family_part(model, state, f, t, team), std::memory_order_relaxed);
           if (f + 1 < spring_family_count)
             barrier.wait();
           else
-            barrier.wait(end_step);
+            barrier.wait([&] { end_step(provot_corrected.exchange(0, std::memory_order_relaxed)); });
         }
     }
   }

@@ -41,6 +41,7 @@ struct StepWorkspace {
   SpatialHash hash;
   RobustSelfCollisionWorkspace robust;  // SelfCollisionMode::robust's hash
   StepProfile profile;
+  int provot_corrections = 0;  // springs Provot corrected in the last step (whether threads share it)
   // 0: the stepper's choice (one thread below 20,000 masses, else OpenMP's
   // default); k > 0: k threads (at most max_threads(), one below 1,024 masses)
   int threads = 0;
@@ -84,7 +85,8 @@ void self_collide(const ClothModel& model, const SimParams& params, ClothState& 
 // dt: the step's length, for moving colliders (their poses at state.time and state.time + dt).
 void collide_objects(const ClothModel& model, const Colliders& colliders, ClothState& state,
                      const StepWorkspace& ws, double dt = 0.0);
-void enforce_provot(const ClothModel& model, ClothState& state);
+// Returns the springs it corrected.
+int enforce_provot(const ClothModel& model, ClothState& state);
 
 // Provot 1995, section 5, for one spring: if |pb - pa| > 1.1 rest, moves the
 // ends back along their line, half each, or all to the free end.
