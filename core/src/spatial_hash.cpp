@@ -220,6 +220,7 @@ void SpatialHash::scatter(const Coords& position, int part, int parts) {
 }
 
 SpatialHash::Range SpatialHash::crowded_of(int part) const {
+  if (part >= built_parts_) return {0, 0};  // (no build yet, or not a part of the last one)
   const int first = part_masses(particle_count_, part, built_parts_).begin;
   return {first, first + parts_[part].crowded_count};
 }

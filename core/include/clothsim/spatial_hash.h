@@ -2,7 +2,6 @@
 // Spatial hash of Part 4: space cut into boxes of size w x h x t; masses in
 // the same box are collision candidates. Built by counting sort into flat
 // arrays (bucket ranges / entries) that are allocated once and reused.
-#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -70,7 +69,7 @@ class SpatialHash {
   // per-bucket tables are megabytes, and looking a bucket up in them missed
   // the cache for every crowded bucket.
   const std::vector<Range>& crowded_ranges() const { return crowded_; }
-  Range crowded_of(int part) const;
+  Range crowded_of(int part) const;  // empty for a part the last build did not have
   // Share `share` of `shares` of all parts' crowded buckets, cut so that each
   // share has about as many pairs to test (where the cloth folds, one part's
   // buckets hold most of them): a run of crowded_ranges() in each of up to
