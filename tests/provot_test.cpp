@@ -75,7 +75,8 @@ TEST(Provot, TwoThreadsGiveTheOneThreadBitsOnAStretchedCloth) {
     std::uniform_real_distribution<double> jitter(-0.002, 0.002);
     for (int i = 0; i < model.particle_count; ++i) {
       const Vec3 p = 1.3 * model.rest_position[i] + Vec3(jitter(rng), jitter(rng), jitter(rng));
-      for (int axis = 0; axis < 3; ++axis) stretched.position[axis][i] = stretched.last_position[axis][i] = p[axis];
+      for (int axis = 0; axis < 3; ++axis)
+        stretched.position[axis][i] = stretched.last_position[axis][i] = p[axis];
     }
     SimParams params;
     params.self_collision = SelfCollisionMode::off;

@@ -102,34 +102,35 @@ std::vector<std::vector<int>> bucket_lists(const SpatialHash& hash) {
 // masses than parts.
 TEST(SpatialHash, EveryMassIsListedOnceInIncreasingOrderWithinItsBucket) {
   for (const int count : {1, 2, 3, 5, 601})
-  for (const int parts : {1, 3}) {
-    const Coords pos = random_positions(count, 11);
-    SpatialHash hash;
-    hash.reserve(count, parts);
-    build_in_parts(hash, pos, parts);
-    std::vector<int> listed_bucket(count, -1);
-    for (int b = 0; b < hash.bucket_count(); ++b) {
-      for (int e = hash.bucket_begin(b); e < hash.bucket_end(b); ++e) {
-        const int i = hash.entries()[e];
-        ASSERT_EQ(listed_bucket[i], -1) << "mass " << i << " listed twice";
-        listed_bucket[i] = b;
-        if (e > hash.bucket_begin(b)) {
-          EXPECT_LT(hash.entries()[e - 1], i) << "bucket " << b;
+    for (const int parts : {1, 3}) {
+      const Coords pos = random_positions(count, 11);
+      SpatialHash hash;
+      hash.reserve(count, parts);
+      build_in_parts(hash, pos, parts);
+      std::vector<int> listed_bucket(count, -1);
+      for (int b = 0; b < hash.bucket_count(); ++b) {
+        for (int e = hash.bucket_begin(b); e < hash.bucket_end(b); ++e) {
+          const int i = hash.entries()[e];
+          ASSERT_EQ(listed_bucket[i], -1) << "mass " << i << " listed twice";
+          listed_bucket[i] = b;
+          if (e > hash.bucket_begin(b)) {
+            EXPECT_LT(hash.entries()[e - 1], i) << "bucket " << b;
+          }
+          EXPECT_EQ(hash.sorted_position()[0][e], pos[0][i]);
+          EXPECT_EQ(hash.sorted_position()[1][e], pos[1][i]);
+          EXPECT_EQ(hash.sorted_position()[2][e], pos[2][i]);
+          EXPECT_EQ(hash.sorted_key()[e], cell_key(pos[0][i], pos[1][i], pos[2][i], box));
         }
-        EXPECT_EQ(hash.sorted_position()[0][e], pos[0][i]);
-        EXPECT_EQ(hash.sorted_position()[1][e], pos[1][i]);
-        EXPECT_EQ(hash.sorted_position()[2][e], pos[2][i]);
-        EXPECT_EQ(hash.sorted_key()[e], cell_key(pos[0][i], pos[1][i], pos[2][i], box));
+      }
+      for (int i = 0; i < count; ++i) {
+        ASSERT_NE(listed_bucket[i], -1) << "mass " << i << " of " << count << " not listed";
+        for (int j = 0; j < i; ++j)  // one box, one bucket
+          if (cell_key(pos[0][i], pos[1][i], pos[2][i], box) ==
+              cell_key(pos[0][j], pos[1][j], pos[2][j], box)) {
+            EXPECT_EQ(listed_bucket[i], listed_bucket[j]);
+          }
       }
     }
-    for (int i = 0; i < count; ++i) {
-      ASSERT_NE(listed_bucket[i], -1) << "mass " << i << " of " << count << " not listed";
-      for (int j = 0; j < i; ++j)  // one box, one bucket
-        if (cell_key(pos[0][i], pos[1][i], pos[2][i], box) == cell_key(pos[0][j], pos[1][j], pos[2][j], box)) {
-          EXPECT_EQ(listed_bucket[i], listed_bucket[j]);
-        }
-    }
-  }
 }
 
 // Built by 2, 3 or 8 parts, in any order of part counts from build to build,
@@ -174,7 +175,8 @@ TEST(SpatialHash, RebuildWithTheSameBoxesRefreshesPositionsOnly) {
   EXPECT_EQ(hash.entries(), entries);
   for (int e = 0; e < n; ++e)
     for (int axis = 0; axis < 3; ++axis) EXPECT_EQ(hash.sorted_position()[axis][e], pos[axis][hash.entries()[e]]);
-  // mass 600 (part 1's) into a box of its own, far away: both parts sort again, and it is in a bucket by itself
+  // mass 600 (part 1's) into a box of its own, far away: both parts sort again, and it is in a bucket by
+  // itself
   pos[0][600] = 5.0;
   EXPECT_EQ(build_in_parts(hash, pos, 2), 1);
   int listed = 0;
@@ -256,7 +258,8 @@ TEST(SpatialHash, CrowdedBucketsAreExactlyThoseWithTwoMassesInEveryPart) {
   split.reserve(n, 3);
   build_in_parts(split, pos, 3);
   std::vector<std::vector<int>> want_lists, got_lists;
-  for (const Span& span : want) want_lists.emplace_back(hash.entries().begin() + span.first, hash.entries().begin() + span.second);
+  for (const Span& span : want)
+    want_lists.emplace_back(hash.entries().begin() + span.first, hash.entries().begin() + span.second);
   for (int p = 0; p < 3; ++p)
     for (int c = split.crowded_of(p).begin; c < split.crowded_of(p).end; ++c)
       got_lists.emplace_back(split.entries().begin() + split.crowded_ranges()[c].begin,
@@ -298,7 +301,8 @@ TEST(SpatialHash, SharesCoverEveryCrowdedBucketOnceWithEvenWork) {
         EXPECT_EQ(seen[e], hash.bucket_end(b) - hash.bucket_begin(b) >= 2 ? 1 : 0) << "entry " << e;
     EXPECT_LT(largest, total / 20);  // (so the bound below says something)
     for (int s = 0; s < shares; ++s)
-      EXPECT_NEAR(static_cast<double>(share_work[s]), total / double(shares), largest) << parts << " parts, share " << s;
+      EXPECT_NEAR(static_cast<double>(share_work[s]), total / double(shares), largest)
+          << parts << " parts, share " << s;
   }
 }
 

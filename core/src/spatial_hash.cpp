@@ -114,11 +114,12 @@ int SpatialHash::count(const Coords& position, const Vec3& box_size, int part, i
   for (int u = part + parts; u < built_parts_; u += parts) clear_counts(parts_[u]);
   const Range mine = part_masses(particle_count_, part, parts);
   Part& me = parts_[part];
-  const int changed = keys_and_buckets(position[0].data(), position[1].data(), position[2].data(), box_size.x(),
-                                       box_size.y(), box_size.z(), mask_, key_.data(), bucket_of_.data(),
-                                       mine.begin, mine.end);
+  const int changed =
+      keys_and_buckets(position[0].data(), position[1].data(), position[2].data(), box_size.x(), box_size.y(),
+                       box_size.z(), mask_, key_.data(), bucket_of_.data(), mine.begin, mine.end);
   me.changed += changed;
-  if (changed == 0 && me.counted_parts == parts) return 0;  // the same masses in the same boxes: the same counts
+  if (changed == 0 && me.counted_parts == parts)
+    return 0;  // the same masses in the same boxes: the same counts
   clear_counts(me);
   int* count = me.count.data();
   int* touched = me.touched.data();

@@ -537,7 +537,8 @@ int provot_family_part(const ClothModel& model, ClothState& state, int family, i
   const SpringFamily& fam = model.spring_families[family];
   const int w = model.num_width_points, h = model.num_height_points;
   auto cut = [&](int count, int k) { return static_cast<int>(static_cast<long long>(count) * k / parts); };
-  if (fam.dy == 0) return provot_sweep(model, state, family, model.index(0, cut(h, part)), model.index(0, cut(h, part + 1)));
+  if (fam.dy == 0)
+    return provot_sweep(model, state, family, model.index(0, cut(h, part)), model.index(0, cut(h, part + 1)));
   const int slope = fam.dx / fam.dy;  // -1, 0 or 1 (family_shapes): x - y slope is constant along a chain
   const int lowest = -std::max(0, (h - 1) * slope), highest = (w - 1) - std::min(0, (h - 1) * slope);
   const int chains = highest - lowest + 1;
@@ -545,7 +546,8 @@ int provot_family_part(const ClothModel& model, ClothState& state, int family, i
   int corrected = 0;
   for (int row = 0; row < h; ++row) {
     const int x0 = std::clamp(first + row * slope, 0, w), x1 = std::clamp(past + row * slope, 0, w);
-    if (x0 < x1) corrected += provot_sweep(model, state, family, model.index(x0, row), model.index(0, row) + x1);
+    if (x0 < x1)
+      corrected += provot_sweep(model, state, family, model.index(x0, row), model.index(0, row) + x1);
   }
   return corrected;
 }
@@ -564,7 +566,8 @@ int enforce_provot(const ClothModel& model, ClothState& state) {
   // Sequential in spring order (Gauss-Seidel), as the original: each
   // correction sees the ones before it. Every intact spring, enabled or not.
   int corrected = 0;
-  for (int f = 0; f < spring_family_count; ++f) corrected += provot_sweep(model, state, f, 0, model.particle_count);
+  for (int f = 0; f < spring_family_count; ++f)
+    corrected += provot_sweep(model, state, f, 0, model.particle_count);
   return corrected;
 }
 
@@ -656,7 +659,10 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
         // first mass is its own; then the buckets shared out by their pairs
         const int parts = std::min(team, ws.hash.max_parts());
         const bool sorts = t < parts;
-        auto meet = [&] { if (team > 1) barrier.wait(); };  // (one thread: nobody to meet)
+        // (one thread: nobody to meet)
+        auto meet = [&] {
+          if (team > 1) barrier.wait();
+        };
         if (sorts) ws.hash.count(state.position, box, t, parts);
         meet();
         if (sorts) ws.hash.measure(state.position, t, parts);

@@ -113,15 +113,15 @@ class SpatialHash {
   // One part's tables and lists.
   struct Part {
     std::vector<int> count;    // per bucket: this part's masses in it (0 where it has none)
-    std::vector<int> cursor;   // per bucket: where scatter() writes its next mass (set by place() where count > 0)
+    std::vector<int> cursor;   // per bucket: scatter()'s next slot (place() sets it where count > 0)
     std::vector<int> touched;  // the buckets its masses are in, in order of first use, touched_count of them
     std::vector<int> owned;    // its buckets (first mass its own), owned_count of them
     int touched_count = 0, owned_count = 0;
-    int counted_parts = 0;     // the parts of its last count (0: its counts are empty)
-    int changed = 0;           // its masses that changed box since the last build
-    int size = 0;              // masses in its buckets
-    int crowded_count = 0;     // its crowded buckets, listed in crowded_ from part_masses().begin
-    bool refresh_only = false; // this build keeps the buckets (decided in measure())
+    int counted_parts = 0;      // the parts of its last count (0: its counts are empty)
+    int changed = 0;            // its masses that changed box since the last build
+    int size = 0;               // masses in its buckets
+    int crowded_count = 0;      // its crowded buckets, listed in crowded_ from part_masses().begin
+    bool refresh_only = false;  // this build keeps the buckets (decided in measure())
   };
 
   int particle_count_ = 0;
@@ -137,7 +137,7 @@ class SpatialHash {
   std::vector<long long> crowded_work_;
   std::vector<Part> parts_;
   void clear_counts(Part& part);
-  int built_parts_ = 0;             // the parts of the last build (0: none since reserve)
+  int built_parts_ = 0;  // the parts of the last build (0: none since reserve)
 };
 
 }  // namespace clothsim
