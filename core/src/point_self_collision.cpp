@@ -81,9 +81,9 @@ struct Pairs {
 inline LaneBits after(int e, const Block& b) { return b.in_bucket & (lane_index > e - b.begin); }
 
 // The pushes on e from the block's lanes in contact (contact_push_scale() in
-// lanes; -0.0 elsewhere), added to e's own sums left to right: x + -0.0 is x,
-// so the sum is the scalar loop's to the bit. Each of those lanes takes the
-// opposite push.
+// lanes; -0.0 elsewhere), the lanes in contact added to e's own sums left to
+// right (a -0.0 would leave a sum as it is), so the sum is the scalar loop's
+// to the bit. Each of those lanes takes the opposite push.
 struct Pushes {
   Lanes x, y, z;
   LaneBits contact;
@@ -95,8 +95,9 @@ struct Pushes {
   const Lanes k = contact_push_scale(p.dist2, min_dist);
   const Pushes push{p.contact ? p.dx * k : nothing, p.contact ? p.dy * k : nothing, p.contact ? p.dz * k : nothing,
                     p.contact, lane_mask(p.contact)};
-  sums.x[e] = add_in_lane_order(sums.x[e], push.x), sums.y[e] = add_in_lane_order(sums.y[e], push.y);
-  sums.z[e] = add_in_lane_order(sums.z[e], push.z), sums.count[e] += std::popcount(push.contacts);
+  const unsigned m = push.contacts;
+  sums.x[e] = add_set_lanes_in_order(sums.x[e], push.x, m), sums.y[e] = add_set_lanes_in_order(sums.y[e], push.y, m);
+  sums.z[e] = add_set_lanes_in_order(sums.z[e], push.z, m), sums.count[e] += std::popcount(m);
   return push;
 }
 
