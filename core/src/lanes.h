@@ -86,6 +86,54 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
 #endif
 }
 
+// Bit l set where v[l] < limit and bit l of `within` is set.
+[[gnu::always_inline]] inline unsigned lanes_below(const Lanes& v, double limit, unsigned within) {
+#if defined(__AVX512F__)
+  // straight into a mask register (through LaneBits GCC ran each comparison
+  // into a vector and back)
+  return _mm512_mask_cmp_pd_mask(static_cast<__mmask8>(within), reinterpret_cast<const __m512d&>(v),
+                                 _mm512_set1_pd(limit), _CMP_LT_OQ);
+#else
+  return lane_mask(v < limit) & within;
+#endif
+}
+
+// Bit l set where v[l] != 0.0 (NaN included) and bit l of `within` is set.
+[[gnu::always_inline]] inline unsigned lanes_nonzero(const Lanes& v, unsigned within) {
+#if defined(__AVX512F__)
+  return _mm512_mask_cmp_pd_mask(static_cast<__mmask8>(within), reinterpret_cast<const __m512d&>(v),
+                                 _mm512_setzero_pd(), _CMP_NEQ_UQ);
+#else
+  return lane_mask(v != 0.0) & within;
+#endif
+}
+
+// Bit l set where v[l] == value and bit l of `within` is set.
+[[gnu::always_inline]] inline unsigned lanes_equal(const LaneBits& v, std::int64_t value, unsigned within) {
+#if defined(__AVX512F__)
+  return _mm512_mask_cmpeq_epi64_mask(static_cast<__mmask8>(within), reinterpret_cast<const __m512i&>(v),
+                                      _mm512_set1_epi64(value));
+#else
+  return lane_mask(v == value) & within;
+#endif
+}
+
+// The lanes below `count` (0 <= count; all eight from 8 on).
+inline unsigned lanes_before(int count) { return count >= lane_count ? 0xffu : (1u << count) - 1; }
+
+// a[l] where bit l of `mask` is set, b[l] elsewhere.
+[[gnu::always_inline]] inline Lanes lanes_where(unsigned mask, const Lanes& a, const Lanes& b) {
+#if defined(__AVX512F__)
+  const __m512d r = _mm512_mask_blend_pd(static_cast<__mmask8>(mask), reinterpret_cast<const __m512d&>(b),
+                                         reinterpret_cast<const __m512d&>(a));
+  return reinterpret_cast<const Lanes&>(r);
+#else
+  Lanes r;
+  for (int l = 0; l < lane_count; ++l) r[l] = mask >> l & 1 ? a[l] : b[l];
+  return r;
+#endif
+}
+
 inline double square_root(double v) { return std::sqrt(v); }
 
 // Lane by lane, correctly rounded as std::sqrt.

@@ -43,21 +43,21 @@ struct Sums {
 };
 
 // Up to 8 consecutive masses of a bucket, loaded once (the hash pads its
-// arrays, so a block may run past the last mass: in_bucket masks it).
+// arrays, so a block may run past the last mass: `lanes` has a bit for each
+// mass in the bucket).
 struct Block {
   int begin;
   Lanes x, y, z;
-  LaneBits key, in_bucket;
+  LaneBits key;
+  unsigned lanes;
 };
-
-const LaneBits lane_index = {0, 1, 2, 3, 4, 5, 6, 7};
 
 Block load_block(const Sorted& s, int begin, int last) {
   Block b;
   b.begin = begin;
   load_lanes(b.x, s.x + begin), load_lanes(b.y, s.y + begin), load_lanes(b.z, s.z + begin);
   load_lanes(b.key, s.key + begin);
-  b.in_bucket = lane_index < last - begin;
+  b.lanes = lanes_before(last - begin);
   return b;
 }
 
@@ -65,20 +65,37 @@ Block load_block(const Sorted& s, int begin, int last) {
 // pe - p, squared distances, and the lanes in e's box and in contact with it.
 struct Pairs {
   Lanes dx, dy, dz, dist2;
-  LaneBits contact;
+  unsigned contact;
 };
 
-[[gnu::always_inline]] inline Pairs pairs_with(const Sorted& s, int e, const Block& b, const LaneBits& later,
+[[gnu::always_inline]] inline Lanes squared_distance(const Lanes& dx, const Lanes& dy, const Lanes& dz) {
+  return dx * dx + dy * dy + dz * dz;
+}
+
+[[gnu::always_inline]] inline Pairs pairs_with(const Sorted& s, int e, const Block& b, unsigned later,
                                                double min_dist2) {
   Pairs p;
   p.dx = s.x[e] - b.x, p.dy = s.y[e] - b.y, p.dz = s.z[e] - b.z;
-  p.dist2 = p.dx * p.dx + p.dy * p.dy + p.dz * p.dz;
-  p.contact = (p.dist2 < min_dist2) & (p.dist2 != 0.0) & (b.key == static_cast<std::int64_t>(s.key[e])) & later;
+  p.dist2 = squared_distance(p.dx, p.dy, p.dz);
+  // (the comparisons straight into bits: as LaneBits GCC rebuilt the mask lane by lane in scalar code)
+  p.contact = lanes_equal(b.key, static_cast<std::int64_t>(s.key[e]),
+                          lanes_nonzero(p.dist2, lanes_below(p.dist2, min_dist2, later)));
   return p;
 }
 
+// Whether mass e is closer than min_dist to any of the block's lanes set in
+// `lanes`: pairs_with()'s contact test without its key and coincidence
+// tests, so true wherever that finds a contact (the same squared distances,
+// to the bit), and nearly only there: the first pass over all pairs (200x200
+// fold, marking alone: 451 us with the whole test through LaneBits, 302 with
+// it in mask registers, 218 with the distance alone).
+[[gnu::always_inline]] inline bool near_any(const Sorted& s, int e, const Block& b, unsigned lanes,
+                                            double min_dist2) {
+  return lanes_below(squared_distance(s.x[e] - b.x, s.y[e] - b.y, s.z[e] - b.z), min_dist2, lanes) != 0;
+}
+
 // The block's lanes after mass e, itself in the block.
-inline LaneBits after(int e, const Block& b) { return b.in_bucket & (lane_index > e - b.begin); }
+inline unsigned lanes_after(int e, const Block& b) { return b.lanes & (0xfeu << (e - b.begin)); }
 
 // The pushes on e from the block's lanes in contact (contact_push_scale() in
 // lanes; -0.0 elsewhere), the lanes in contact added to e's own sums left to
@@ -86,40 +103,40 @@ inline LaneBits after(int e, const Block& b) { return b.in_bucket & (lane_index 
 // to the bit. Each of those lanes takes the opposite push.
 struct Pushes {
   Lanes x, y, z;
-  LaneBits contact;
-  unsigned contacts;
+  unsigned contact;
 };
 
 [[gnu::always_inline]] inline Pushes push_on(int e, const Pairs& p, double min_dist, const Sums& sums) {
   const Lanes nothing = Lanes{} - 0.0;
   const Lanes k = contact_push_scale(p.dist2, min_dist);
-  const Pushes push{p.contact ? p.dx * k : nothing, p.contact ? p.dy * k : nothing, p.contact ? p.dz * k : nothing,
-                    p.contact, lane_mask(p.contact)};
-  const unsigned m = push.contacts;
+  const unsigned m = p.contact;
+  const Pushes push{lanes_where(m, p.dx * k, nothing), lanes_where(m, p.dy * k, nothing),
+                    lanes_where(m, p.dz * k, nothing), m};
   sums.x[e] = add_set_lanes_in_order(sums.x[e], push.x, m), sums.y[e] = add_set_lanes_in_order(sums.y[e], push.y, m);
   sums.z[e] = add_set_lanes_in_order(sums.z[e], push.z, m), sums.count[e] += std::popcount(m);
   return push;
 }
 
-// Whether any pair of the bucket [first, last) is in contact: each mass
-// with the vectors of masses after it, all ORed, no branch. Most small
-// buckets touch nobody, and this says so at less than push_bucket's cost per
-// test (a bucket of 9, the usual 3 x 3 masses of a box, takes 8 tests, not 15).
-bool any_contact(const Sorted& s, int first, int last, double min_dist2) {
-  LaneBits any = {};
+// Whether any pair of the bucket [first, last) is near (near_any()); false
+// means no contact. Each mass with the vectors of masses after it, all ORed,
+// no branch. Most small buckets touch nobody, and this says so at less than
+// push_bucket's cost per test (a bucket of 9, the usual 3 x 3 masses of a
+// box, takes 8 tests, not 15).
+bool any_near(const Sorted& s, int first, int last, double min_dist2) {
+  bool any = false;
   for (int e = first; e < last; ++e)
     for (int start = e + 1; start < last; start += lane_count) {
       const Block b = load_block(s, start, last);
-      any |= pairs_with(s, e, b, b.in_bucket, min_dist2).contact;
+      any |= near_any(s, e, b, b.lanes, min_dist2);
     }
-  return lane_mask(any) != 0;
+  return any;
 }
 
 // The pushes of bucket [first, last) into `sums`; false (sums untouched) when
-// it has no contact. Block by block, every earlier mass e meets the block as
-// one vector of pairs, then the block's masses meet the later ones in it.
-// Tests run up to 64 at a time without a branch, marking in a bit mask the
-// vectors with contacts (a branch per vector mispredicted and cut short the
+// no pair is near (so none in contact). Block by block, every earlier mass e
+// meets the block as one vector of pairs, then the block's masses meet the
+// later ones in it. Tests run up to 64 at a time without a branch, marking in
+// a bit mask the vectors with a near pair (a branch per vector mispredicted and cut short the
 // square roots and divisions in flight); only those are pushed. So each mass
 // takes its pushes from the masses before it (in its own block's turn), then
 // from those after it, in order: the plain pair loop's order.
@@ -141,31 +158,33 @@ bool push_bucket(const Sorted& s, int first, int last, double min_dist, const Su
     for (int from = first; from < begin; from += window) {
       std::uint64_t marked = 0;
       for (int e = from; e < std::min(from + window, begin); ++e)
-        marked |= std::uint64_t{lane_mask(pairs_with(s, e, b, b.in_bucket, min_dist2).contact) != 0} << (e - from);
+        marked |= std::uint64_t{near_any(s, e, b, b.lanes, min_dist2)} << (e - from);
       if (marked == 0) continue;
       touch();
       block_pushed = true;
       for (; marked; marked &= marked - 1) {
         const int e = from + std::countr_zero(marked);
-        const Pushes p = push_on(e, pairs_with(s, e, b, b.in_bucket, min_dist2), min_dist, sums);
-        gx = p.contact ? gx - p.x : gx, gy = p.contact ? gy - p.y : gy, gz = p.contact ? gz - p.z : gz;
-        gc = p.contact ? gc + 1.0 : gc;
+        const Pushes p = push_on(e, pairs_with(s, e, b, b.lanes, min_dist2), min_dist, sums);
+        const unsigned m = p.contact;
+        gx = lanes_where(m, gx - p.x, gx), gy = lanes_where(m, gy - p.y, gy),
+        gz = lanes_where(m, gz - p.z, gz);
+        gc = lanes_where(m, gc + 1.0, gc);
       }
     }
     if (block_pushed) {
-      const unsigned lanes = lane_mask(b.in_bucket);
+      const unsigned lanes = b.lanes;
       masked_store(sums.x + begin, lanes, gx), masked_store(sums.y + begin, lanes, gy);
       masked_store(sums.z + begin, lanes, gz), masked_store(sums.count + begin, lanes, gc);
     }
     // the block's masses with the later ones in it (at most 7 vectors): through memory
     unsigned marked = 0;
     for (int e = begin; e < std::min(begin + lane_count, last) - 1; ++e)
-      marked |= unsigned{lane_mask(pairs_with(s, e, b, after(e, b), min_dist2).contact) != 0} << (e - begin);
+      marked |= unsigned{near_any(s, e, b, lanes_after(e, b), min_dist2)} << (e - begin);
     if (marked != 0) touch();
     for (; marked; marked &= marked - 1) {
       const int e = begin + std::countr_zero(marked);
-      const Pushes p = push_on(e, pairs_with(s, e, b, after(e, b), min_dist2), min_dist, sums);
-      const unsigned m = p.contacts;
+      const Pushes p = push_on(e, pairs_with(s, e, b, lanes_after(e, b), min_dist2), min_dist, sums);
+      const unsigned m = p.contact;
       masked_store(sums.x + begin, m, masked_load(sums.x + begin, m) - p.x);
       masked_store(sums.y + begin, m, masked_load(sums.y + begin, m) - p.y);
       masked_store(sums.z + begin, m, masked_load(sums.z + begin, m) - p.z);
@@ -183,7 +202,7 @@ bool push_bucket(const Sorted& s, int first, int last, double min_dist, const Su
 void move_pushed(const Sorted& s, const Sums& sums, const int* entries, const std::uint8_t* pinned, double steps,
                  int first, int last, const std::array<double*, 3>& position) {
   for (int begin = first; begin < last; begin += lane_count) {
-    const unsigned in_bucket = lane_mask(lane_index < last - begin);
+    const unsigned in_bucket = lanes_before(last - begin);
     const Lanes count = masked_load(sums.count + begin, in_bucket);
     unsigned pushed = lane_mask(count != 0.0) & in_bucket;
     if (pushed == 0) continue;
@@ -215,14 +234,14 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
   // masses: plane 50x50 lying flat has buckets of 18 (two boxes of 3 x 3 hashed together), none in contact
   constexpr int small_bucket = 32;
   // a bucket is mostly the same masses from step to step, and so is whether
-  // it has a contact: a small one that had one skips any_contact(), which would only say so again
+  // it has a contact: a small one that had one skips any_near(), which would only say so again
   std::uint8_t* touched_last_step = ws.bucket_touched_last_step.data();
   const std::array<double*, 3> position = {state.position[0].data(), state.position[1].data(),
                                            state.position[2].data()};
   for (int c = buckets.begin; c < buckets.end; ++c) {
     const auto [first, last] = hash.crowded_ranges()[c];
     std::uint8_t& touched = touched_last_step[entries[first]];
-    if (last - first <= small_bucket && !touched && !any_contact(s, first, last, min_dist * min_dist)) continue;
+    if (last - first <= small_bucket && !touched && !any_near(s, first, last, min_dist * min_dist)) continue;
     touched = push_bucket(s, first, last, min_dist, sums);
     if (!touched) continue;
     move_pushed(s, sums, entries, model.pinned.data(), steps, first, last, position);
