@@ -105,5 +105,47 @@ TEST(Provot, TwoThreadsGiveTheOneThreadBitsOnAStretchedCloth) {
   }
 }
 
+TEST(Provot, TwoThreadsShareOnlyTheRowsOfACalmLargeClothWithTheOneThreadBits) {
+  // A cloth at rest with one mass in 50 knocked a third of a spacing aside:
+  // a few percent of the springs past 1.1, below the 1 in 20 where every
+  // family is shared, so two threads share only the families along rows
+  // (10,000 masses or more: step.cpp's shared_rows_threshold) and one
+  // thread sweeps the others between them.
+  for (const auto& [w, h] : {std::pair{121, 90}, std::pair{90, 121}}) {
+    ClothSpec spec;
+    spec.num_width_points = w;
+    spec.num_height_points = h;
+    spec.pinned = {{0, 0}, {w - 1, 0}};
+    const ClothModel model = build_cloth_model(spec);
+    ClothState knocked = model.initial_state();
+    std::mt19937_64 rng(5);
+    std::uniform_int_distribution<int> pick(0, 49);
+    std::uniform_real_distribution<double> aside(-0.34, 0.34);
+    const double spacing = spec.width / (w - 1);
+    for (int i = 0; i < model.particle_count; ++i) {
+      if (pick(rng) != 0) continue;
+      for (int axis = 0; axis < 3; ++axis)
+        knocked.position[axis][i] = knocked.last_position[axis][i] += aside(rng) * spacing;
+    }
+    SimParams params;
+    params.self_collision = SelfCollisionMode::off;
+    const Colliders none;
+    ClothState one = knocked, two = knocked;
+    StepWorkspace ws_one(model), ws_two(model);
+    ws_one.threads = 1;
+    ws_two.threads = 2;
+    for (int k = 0; k < 3; ++k) {
+      step(model, none, params, one, ws_one);
+      step(model, none, params, two, ws_two);
+      EXPECT_EQ(ws_two.provot_corrections, ws_one.provot_corrections);
+      // calm: the next step shares only the rows
+      EXPECT_LT(static_cast<std::size_t>(ws_two.provot_corrections) * 20, model.spring_count());
+    }
+    EXPECT_GT(ws_one.provot_corrections, 0) << w << " x " << h;
+    EXPECT_GE(model.particle_count, 10000);
+    EXPECT_TRUE(one == two) << w << " x " << h;
+  }
+}
+
 }  // namespace
 }  // namespace clothsim

@@ -25,6 +25,11 @@
 namespace clothsim {
 namespace {
 
+// Grids smaller than this sweep Provot's families along rows on one thread
+// too, when calm: the barriers between families cost more than the second
+// thread saves.
+constexpr int shared_rows_threshold = 10000;
+
 // Grids smaller than this run on one thread: the barriers cost more than they save.
 constexpr int parallel_threshold = 1024;
 // With the thread count left to the stepper (StepWorkspace::threads = 0), grids
@@ -682,14 +687,18 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
       collide_range(model, colliders, state, state.time, state.time + params.dt(), mine);
       // then, on the last thread to get here: springs past the tear limit
       // break (docs/tearing.md); then no spring longer than 1.1 rest length,
-      // with the sequential pass's bits either way: where the last step
-      // corrected more than 1 in 20 springs (the 400x400 seed scene corrects
-      // 42%, the others 0.2-1.2%) every thread sweeps its share of each
-      // family's chains (provot_family_part); otherwise one thread sweeps
-      // them all (sharing the chains there moved more data between the cores
-      // than it saved).
+      // family by family, with the sequential pass's bits either way: a
+      // family is swept by one thread, or by all, each its share of the
+      // family's chains (provot_family_part). Where the last step corrected
+      // more than 1 in 20 springs (the 400x400 seed scene corrects 42%, the
+      // others 0.2-1.2%) all families are shared; otherwise only those along
+      // rows, whose chains lie in each thread's own masses (sharing columns
+      // and diagonals there moved more data between the cores than it saved).
       const bool stormy = static_cast<std::size_t>(ws.provot_corrections) * 20 > model.spring_count();
-      const bool chains_shared = team > 1 && stormy && provot_splits(model);
+      const bool splits = stormy && provot_splits(model);
+      auto shared = [&](int f) {
+        return team > 1 && (splits || (model.spring_families[f].dy == 0 && n >= shared_rows_threshold));
+      };
       auto end_step = [&](int corrected) {
         ws.provot_corrections = corrected;
         state.time += params.dt();
@@ -697,19 +706,29 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
         ++prof.steps;
         prof.provot += seconds_since(mark);
       };
+      // families [f, g) (up to the next shared one) by the last thread to reach the barrier
+      int f = 0, g = 0;
+      auto next_shared = [&] {
+        while (g < spring_family_count && !shared(g)) ++g;
+      };
+      auto sweep_serial_families = [&] {
+        int corrected = 0;
+        for (int k = f; k < g; ++k) corrected += provot_sweep(model, state, k, 0, model.particle_count);
+        provot_corrected.fetch_add(corrected, std::memory_order_relaxed);
+        if (g == spring_family_count) end_step(provot_corrected.exchange(0, std::memory_order_relaxed));
+      };
+      next_shared();
       barrier.wait([&] {
         prof.colliders += seconds_since(mark);
         if (params.tearing()) tear_springs(model, params, state);
-        if (!chains_shared) end_step(enforce_provot(model, state));
+        sweep_serial_families();
       });
-      if (chains_shared)
-        for (int f = 0; f < spring_family_count; ++f) {
-          provot_corrected.fetch_add(provot_family_part(model, state, f, t, team), std::memory_order_relaxed);
-          if (f + 1 < spring_family_count)
-            barrier.wait();
-          else
-            barrier.wait([&] { end_step(provot_corrected.exchange(0, std::memory_order_relaxed)); });
-        }
+      for (f = g; f < spring_family_count; f = g) {
+        provot_corrected.fetch_add(provot_family_part(model, state, f, t, team), std::memory_order_relaxed);
+        g = ++f;
+        next_shared();
+        barrier.wait(sweep_serial_families);
+      }
     }
   }
 }
