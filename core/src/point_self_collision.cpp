@@ -106,14 +106,23 @@ struct Pushes {
   unsigned contact;
 };
 
-[[gnu::always_inline]] inline Pushes push_on(int e, const Pairs& p, double min_dist, const Sums& sums) {
+[[gnu::always_inline]] inline Pushes pushes_of(const Pairs& p, double min_dist) {
   const Lanes nothing = Lanes{} - 0.0;
   const Lanes k = contact_push_scale(p.dist2, min_dist);
   const unsigned m = p.contact;
-  const Pushes push{lanes_where(m, p.dx * k, nothing), lanes_where(m, p.dy * k, nothing),
-                    lanes_where(m, p.dz * k, nothing), m};
+  return {lanes_where(m, p.dx * k, nothing), lanes_where(m, p.dy * k, nothing),
+          lanes_where(m, p.dz * k, nothing), m};
+}
+
+[[gnu::always_inline]] inline void add_to_sums(int e, const Pushes& push, const Sums& sums) {
+  const unsigned m = push.contact;
   sums.x[e] = add_set_lanes_in_order(sums.x[e], push.x, m), sums.y[e] = add_set_lanes_in_order(sums.y[e], push.y, m);
   sums.z[e] = add_set_lanes_in_order(sums.z[e], push.z, m), sums.count[e] += std::popcount(m);
+}
+
+[[gnu::always_inline]] inline Pushes push_on(int e, const Pairs& p, double min_dist, const Sums& sums) {
+  const Pushes push = pushes_of(p, min_dist);
+  add_to_sums(e, push, sums);
   return push;
 }
 
@@ -162,13 +171,27 @@ bool push_bucket(const Sorted& s, int first, int last, double min_dist, const Su
       if (marked == 0) continue;
       touch();
       block_pushed = true;
-      for (; marked; marked &= marked - 1) {
-        const int e = from + std::countr_zero(marked);
-        const Pushes p = push_on(e, pairs_with(s, e, b, b.lanes, min_dist2), min_dist, sums);
+      auto take = [&](const Pushes& p) {
         const unsigned m = p.contact;
         gx = lanes_where(m, gx - p.x, gx), gy = lanes_where(m, gy - p.y, gy),
         gz = lanes_where(m, gz - p.z, gz);
         gc = lanes_where(m, gc + 1.0, gc);
+      };
+      // two masses at a time: the second's square roots and divisions start
+      // before the first's sums wait on its own
+      while (marked) {
+        const int e1 = from + std::countr_zero(marked);
+        marked &= marked - 1;
+        const Pushes p1 = pushes_of(pairs_with(s, e1, b, b.lanes, min_dist2), min_dist);
+        if (marked) {
+          const int e2 = from + std::countr_zero(marked);
+          marked &= marked - 1;
+          const Pushes p2 = pushes_of(pairs_with(s, e2, b, b.lanes, min_dist2), min_dist);
+          add_to_sums(e1, p1, sums), take(p1);
+          add_to_sums(e2, p2, sums), take(p2);
+        } else {
+          add_to_sums(e1, p1, sums), take(p1);
+        }
       }
     }
     if (block_pushed) {
