@@ -57,6 +57,34 @@ TEST(Provot, EnforcedOnEverySpringOfAStretchedCloth) {
   EXPECT_LT(max_stretch(model, s), 1.3);
 }
 
+// Three steps from `start` (no colliders, no self-collision) on one thread
+// and on two: after each the two threads' Provot corrections are the one
+// thread's, and check(step, corrections) holds. Whether the final states are
+// bitwise equal, and the last step's corrections.
+struct OneAndTwoThreads {
+  bool same;
+  int last_corrections;
+};
+
+template <class Check>
+OneAndTwoThreads step_on_one_and_two_threads(const ClothModel& model, const ClothState& start,
+                                             Check&& check) {
+  SimParams params;
+  params.self_collision = SelfCollisionMode::off;
+  const Colliders none;
+  ClothState one = start, two = start;
+  StepWorkspace ws_one(model), ws_two(model);
+  ws_one.threads = 1;
+  ws_two.threads = 2;
+  for (int k = 0; k < 3; ++k) {
+    step(model, none, params, one, ws_one);
+    step(model, none, params, two, ws_two);
+    EXPECT_EQ(ws_two.provot_corrections, ws_one.provot_corrections);
+    check(k, ws_two.provot_corrections);
+  }
+  return {one == two, ws_one.provot_corrections};
+}
+
 TEST(Provot, TwoThreadsGiveTheOneThreadBitsOnAStretchedCloth) {
   // Every spring 1.3x its rest length, jittered: Provot corrects nearly all of
   // them, where each correction depends on the ones before it along its chain
@@ -78,23 +106,13 @@ TEST(Provot, TwoThreadsGiveTheOneThreadBitsOnAStretchedCloth) {
       for (int axis = 0; axis < 3; ++axis)
         stretched.position[axis][i] = stretched.last_position[axis][i] = p[axis];
     }
-    SimParams params;
-    params.self_collision = SelfCollisionMode::off;
-    const Colliders none;
-    ClothState one = stretched, two = stretched;
-    StepWorkspace ws_one(model), ws_two(model);
-    ws_one.threads = 1;
-    ws_two.threads = 2;
-    for (int k = 0; k < 3; ++k) {
-      step(model, none, params, one, ws_one);
-      step(model, none, params, two, ws_two);
-      EXPECT_EQ(ws_two.provot_corrections, ws_one.provot_corrections);
+    const OneAndTwoThreads run = step_on_one_and_two_threads(model, stretched, [&](int k, int corrections) {
       // more than 1 in 20 corrected: the next step's Provot is shared by the two threads
       if (k < 2) {
-        EXPECT_GT(static_cast<std::size_t>(ws_two.provot_corrections) * 20, model.spring_count());
+        EXPECT_GT(static_cast<std::size_t>(corrections) * 20, model.spring_count());
       }
-    }
-    EXPECT_TRUE(one == two) << w << " x " << h;
+    });
+    EXPECT_TRUE(run.same) << w << " x " << h;
     // the first step's Provot had nearly every spring to correct
     std::size_t over = 0;
     for (std::size_t k = 0; k < model.spring_count(); ++k) {
@@ -127,23 +145,13 @@ TEST(Provot, TwoThreadsShareOnlyTheRowsOfACalmLargeClothWithTheOneThreadBits) {
       for (int axis = 0; axis < 3; ++axis)
         knocked.position[axis][i] = knocked.last_position[axis][i] += aside(rng) * spacing;
     }
-    SimParams params;
-    params.self_collision = SelfCollisionMode::off;
-    const Colliders none;
-    ClothState one = knocked, two = knocked;
-    StepWorkspace ws_one(model), ws_two(model);
-    ws_one.threads = 1;
-    ws_two.threads = 2;
-    for (int k = 0; k < 3; ++k) {
-      step(model, none, params, one, ws_one);
-      step(model, none, params, two, ws_two);
-      EXPECT_EQ(ws_two.provot_corrections, ws_one.provot_corrections);
+    const OneAndTwoThreads run = step_on_one_and_two_threads(model, knocked, [&](int, int corrections) {
       // calm: the next step shares only the rows
-      EXPECT_LT(static_cast<std::size_t>(ws_two.provot_corrections) * 20, model.spring_count());
-    }
-    EXPECT_GT(ws_one.provot_corrections, 0) << w << " x " << h;
+      EXPECT_LT(static_cast<std::size_t>(corrections) * 20, model.spring_count());
+    });
+    EXPECT_GT(run.last_corrections, 0) << w << " x " << h;
     EXPECT_GE(model.particle_count, 10000);
-    EXPECT_TRUE(one == two) << w << " x " << h;
+    EXPECT_TRUE(run.same) << w << " x " << h;
   }
 }
 
