@@ -565,15 +565,20 @@ bool provot_splits(const ClothModel& model) {
   return true;
 }
 
+// Families [first, last) swept whole, one after another: sequential in
+// spring order (Gauss-Seidel), as the original, each correction seeing the
+// ones before it. Every intact spring, enabled or not. Returns the springs
+// it corrected.
+int sweep_families(const ClothModel& model, ClothState& state, int first, int last) {
+  int corrected = 0;
+  for (int f = first; f < last; ++f) corrected += provot_sweep(model, state, f, 0, model.particle_count);
+  return corrected;
+}
+
 }  // namespace
 
 int enforce_provot(const ClothModel& model, ClothState& state) {
-  // Sequential in spring order (Gauss-Seidel), as the original: each
-  // correction sees the ones before it. Every intact spring, enabled or not.
-  int corrected = 0;
-  for (int f = 0; f < spring_family_count; ++f)
-    corrected += provot_sweep(model, state, f, 0, model.particle_count);
-  return corrected;
+  return sweep_families(model, state, 0, spring_family_count);
 }
 
 Instability check_stability(const ClothModel& model, const ClothState& state) {
@@ -712,9 +717,7 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
         while (g < spring_family_count && !shared(g)) ++g;
       };
       auto sweep_serial_families = [&] {
-        int corrected = 0;
-        for (int k = f; k < g; ++k) corrected += provot_sweep(model, state, k, 0, model.particle_count);
-        provot_corrected.fetch_add(corrected, std::memory_order_relaxed);
+        provot_corrected.fetch_add(sweep_families(model, state, f, g), std::memory_order_relaxed);
         if (g == spring_family_count) end_step(provot_corrected.exchange(0, std::memory_order_relaxed));
       };
       next_shared();
