@@ -726,9 +726,10 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
         if (params.tearing()) tear_springs(model, params, state);
         sweep_serial_families();
       });
-      for (f = g; f < spring_family_count; f = g) {
-        provot_corrected.fetch_add(provot_family_part(model, state, f, t, team), std::memory_order_relaxed);
-        g = ++f;
+      // family g is shared: every thread sweeps its part, then the serial ones after it
+      while (g < spring_family_count) {
+        provot_corrected.fetch_add(provot_family_part(model, state, g, t, team), std::memory_order_relaxed);
+        f = ++g;
         next_shared();
         barrier.wait(sweep_serial_families);
       }
