@@ -5,6 +5,7 @@ add_library(clothsim_core
   src/sim_params.cpp
   src/spatial_hash.cpp
   src/step.cpp
+  src/provot.cpp
   src/fused_forces.cpp
   src/point_self_collision.cpp
   src/spin_barrier.cpp

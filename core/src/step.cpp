@@ -20,6 +20,7 @@
 #include "clothsim/wind.h"
 #include "fused_forces.h"
 #include "point_self_collision.h"
+#include "provot.h"
 #include "step_formulas.h"
 
 namespace clothsim {
@@ -297,41 +298,6 @@ void forces_and_verlet_fused(const ClothModel& model, const SimParams& params, C
   forces_verlet_twice(in, carried_end, end);
 }
 
-// Whether a spring of one family in slots [begin, end) may be longer than
-// 1.1 rest: the length squared against provot_limit_squared, which counts a
-// torn spring as intact (a superset of the springs over: the sweep tests
-// those one by one with over_limit()).
-bool any_may_be_over(const double* __restrict x, const double* __restrict y, const double* __restrict z,
-                     std::ptrdiff_t off, const float* __restrict limit_squared, int begin, int end) {
-  // whole vectors ORed into one mask (a sum of 0/1, as GCC vectorised the
-  // plain loop, ends in a horizontal add per call), then the rest one by one
-  LaneBits over = {};
-  int a = begin;
-  for (; a + lane_count <= end; a += lane_count) {
-    Lanes xa, ya, za, xb, yb, zb;
-    load_lanes(xa, x + a), load_lanes(ya, y + a), load_lanes(za, z + a);
-    load_lanes(xb, x + a - off), load_lanes(yb, y + a - off), load_lanes(zb, z + a - off);
-    FloatLanes limit;
-    load_lanes(limit, limit_squared + a);
-    const Lanes dx = xb - xa, dy = yb - ya, dz = zb - za;
-    over |= dx * dx + dy * dy + dz * dz - __builtin_convertvector(limit, Lanes) > 0.0;
-  }
-  bool any = lane_mask(over) != 0;
-  for (; a < end; ++a) {
-    const double dx = x[a - off] - x[a], dy = y[a - off] - y[a], dz = z[a - off] - z[a];
-    any |= dx * dx + dy * dy + dz * dz - limit_squared[a] > 0.0;
-  }
-  return any;
-}
-
-// Whether the intact spring at slot a is longer than 1.1 rest: provot_correct()'s test.
-inline bool over_limit(const double* x, const double* y, const double* z, std::ptrdiff_t off, const double* rest,
-                       const float* alive, int a) {
-  const double dx = x[a - off] - x[a], dy = y[a - off] - y[a], dz = z[a - off] - z[a];
-  const double max_len = 1.1 * rest[a];
-  return alive[a] != 0.0 && dx * dx + dy * dy + dz * dz > max_len * max_len;
-}
-
 void swap_positions(ClothState& state) {
   for (int axis = 0; axis < 3; ++axis) std::swap(state.position[axis], state.last_position[axis]);
 }
@@ -459,126 +425,6 @@ void self_collide(const ClothModel& model, const SimParams& params, ClothState& 
 void collide_objects(const ClothModel& model, const Colliders& colliders, ClothState& state,
                      const StepWorkspace&, double dt) {
   collide_range(model, colliders, state, state.time, state.time + dt, {0, model.particle_count});
-}
-
-
-namespace {
-
-// provot_correct()'s body, inlined into the Provot sweep (a call per correction showed in its profile).
-[[gnu::always_inline]] inline void correct_spring(Vec3& pa, bool a_pinned, Vec3& pb, bool b_pinned,
-                                                  double rest_length) {
-  const double max_len = 1.1 * rest_length;
-  const Vec3 ab = pb - pa;
-  const double len2 = ab.squaredNorm();
-  if (len2 <= max_len * max_len || (a_pinned && b_pinned)) return;
-  const double len = std::sqrt(len2);
-  const Vec3 excess = ab * ((len - max_len) / len);  // pulls a toward b by this much in total
-  if (a_pinned) {
-    pb -= excess;
-  } else if (b_pinned) {
-    pa += excess;
-  } else {
-    pa += 0.5 * excess;
-    pb -= 0.5 * excess;
-  }
-}
-
-}  // namespace
-
-void provot_correct(Vec3& pa, bool a_pinned, Vec3& pb, bool b_pinned, double rest_length) {
-  correct_spring(pa, a_pinned, pb, b_pinned, rest_length);
-}
-
-namespace {
-
-// The Provot sweep over one family's slots [begin, end), in order. Springs
-// are checked 64, then 8 at a time in vectorised passes (against
-// provot_limit_squared alone), each made when the sweep reaches them; only
-// a group of 8 that may hold a spring over its limit is walked one by one.
-// A skipped spring is under its limit with the positions it has when its
-// turn comes, so skipping it changes nothing. Returns the springs it corrected.
-int provot_sweep(const ClothModel& model, ClothState& state, int family, int begin, int end) {
-  constexpr int chunk = 64, group = 8;
-  double* x = state.position[0].data();
-  double* y = state.position[1].data();
-  double* z = state.position[2].data();
-  const SpringFamily& fam = model.spring_families[family];
-  const std::ptrdiff_t off = fam.offset;
-  const float* limit_squared = fam.provot_limit_squared.data();
-  const double* rest = fam.rest_length.data();
-  const float* alive = state.spring_alive[family].data();  // torn: not held
-  auto may_be_over = [&](int b, int e) { return any_may_be_over(x, y, z, off, limit_squared, b, e); };
-  int corrected = 0;
-  for (int c = std::max(begin, static_cast<int>(off)); c < end; c += chunk) {
-    const int c_end = std::min(c + chunk, end);
-    if (!may_be_over(c, c_end)) continue;
-    for (int g = c; g < c_end; g += group) {
-      const int g_end = std::min(g + group, c_end);
-      if (!may_be_over(g, g_end)) continue;
-      for (int a = g; a < g_end; ++a) {
-        if (!over_limit(x, y, z, off, rest, alive, a)) continue;
-        const int b = static_cast<int>(a - off);
-        Vec3 pa(x[a], y[a], z[a]), pb(x[b], y[b], z[b]);
-        correct_spring(pa, model.pinned[a], pb, model.pinned[b], rest[a]);
-        x[a] = pa.x(), y[a] = pa.y(), z[a] = pa.z();
-        x[b] = pb.x(), y[b] = pb.y(), z[b] = pb.z();
-        ++corrected;
-      }
-    }
-  }
-  return corrected;
-}
-
-// Part `part` of `parts` of one family's Provot sweep. A family's springs
-// form chains (each spring's end b is the end a of the one before it along
-// dx, dy), and a correction moves only masses of its own chain, so chains
-// may be swept apart and in any order between them, each in slot order, with
-// the same result as the whole family in slot order. A part takes whole
-// chains: the rows for a family along rows (dy = 0), else the chains whose
-// column at row 0, x - y dx / dy, is in its share; in each row its slots
-// are then one run, swept in order.
-// Returns the springs it corrected.
-int provot_family_part(const ClothModel& model, ClothState& state, int family, int part, int parts) {
-  const SpringFamily& fam = model.spring_families[family];
-  const int w = model.num_width_points, h = model.num_height_points;
-  auto cut = [&](int count, int k) { return static_cast<int>(static_cast<long long>(count) * k / parts); };
-  if (fam.dy == 0)
-    return provot_sweep(model, state, family, model.index(0, cut(h, part)), model.index(0, cut(h, part + 1)));
-  const int slope = fam.dx / fam.dy;  // -1, 0 or 1 (family_shapes): x - y slope is constant along a chain
-  const int lowest = -std::max(0, (h - 1) * slope), highest = (w - 1) - std::min(0, (h - 1) * slope);
-  const int chains = highest - lowest + 1;
-  const int first = lowest + cut(chains, part), past = lowest + cut(chains, part + 1);
-  int corrected = 0;
-  for (int row = 0; row < h; ++row) {
-    const int x0 = std::clamp(first + row * slope, 0, w), x1 = std::clamp(past + row * slope, 0, w);
-    if (x0 < x1)
-      corrected += provot_sweep(model, state, family, model.index(x0, row), model.index(0, row) + x1);
-  }
-  return corrected;
-}
-
-// Whether provot_family_part() can split every family into chains: each
-// family steps 0 or as many columns as rows.
-bool provot_splits(const ClothModel& model) {
-  for (const SpringFamily& fam : model.spring_families)
-    if (fam.dy != 0 && fam.dx % fam.dy != 0) return false;
-  return true;
-}
-
-// Families [first, last) swept whole, one after another: sequential in
-// spring order (Gauss-Seidel), as the original, each correction seeing the
-// ones before it. Every intact spring, enabled or not. Returns the springs
-// it corrected.
-int sweep_families(const ClothModel& model, ClothState& state, int first, int last) {
-  int corrected = 0;
-  for (int f = first; f < last; ++f) corrected += provot_sweep(model, state, f, 0, model.particle_count);
-  return corrected;
-}
-
-}  // namespace
-
-int enforce_provot(const ClothModel& model, ClothState& state) {
-  return sweep_families(model, state, 0, spring_family_count);
 }
 
 Instability check_stability(const ClothModel& model, const ClothState& state) {
@@ -717,7 +563,7 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
         while (g < spring_family_count && !shared(g)) ++g;
       };
       auto sweep_serial_families = [&] {
-        provot_corrected.fetch_add(sweep_families(model, state, f, g), std::memory_order_relaxed);
+        provot_corrected.fetch_add(provot_sweep_families(model, state, f, g), std::memory_order_relaxed);
         if (g == spring_family_count) end_step(provot_corrected.exchange(0, std::memory_order_relaxed));
       };
       next_shared();
