@@ -4,6 +4,7 @@
 
 #include "clothsim/cloth_metrics.h"
 #include "clothsim/step.h"
+#include "clothsim/tearing.h"
 
 namespace clothsim {
 namespace {
@@ -152,6 +153,58 @@ TEST(Provot, TwoThreadsShareOnlyTheRowsOfACalmLargeClothWithTheOneThreadBits) {
     EXPECT_GT(run.last_corrections, 0) << w << " x " << h;
     EXPECT_GE(model.particle_count, 10000);
     EXPECT_TRUE(run.same) << w << " x " << h;
+  }
+}
+
+// The step's sweep (64 slots tested at once, then only those that may be
+// over, one by one, and the next spring along a corrected one's chain)
+// against the plain loop over every intact spring in list order: the same
+// corrections, the same bits. Cloths narrower than a vector and sizes that
+// end inside one; a cloth stretched all over (nearly every spring
+// corrected, each correction moving the next spring's end) and one with a
+// few masses knocked aside; some springs torn.
+TEST(Provot, TheSweepGivesThePlainLoopsBits) {
+  for (const auto& [w, h] : {std::pair{5, 7}, std::pair{50, 50}, std::pair{37, 23}, std::pair{9, 61}}) {
+    ClothSpec spec;
+    spec.num_width_points = w;
+    spec.num_height_points = h;
+    spec.pinned = {{0, 0}, {w - 1, 0}};
+    const ClothModel model = build_cloth_model(spec);
+    const double spacing = spec.width / (w - 1);
+    for (const bool stretched : {true, false}) {
+      ClothState swept = model.initial_state();
+      std::mt19937_64 rng(11);
+      std::uniform_real_distribution<double> jitter(-0.05, 0.05), aside(-0.4, 0.4);
+      std::uniform_int_distribution<int> pick(0, 9);
+      for (int i = 0; i < model.particle_count; ++i) {
+        Vec3 p = model.rest_position[i];
+        if (stretched)
+          p = 1.3 * p + spacing * Vec3(jitter(rng), jitter(rng), jitter(rng));
+        else if (pick(rng) == 0)
+          p += spacing * Vec3(aside(rng), aside(rng), aside(rng));
+        swept.set(i, p);
+      }
+      for (int f = 0; f < spring_family_count; ++f)
+        for (int a = f; a < model.particle_count; a += 13) swept.spring_alive[f][a] = 0.0f;
+      std::vector<Vec3> plain(model.particle_count);
+      for (int i = 0; i < model.particle_count; ++i) plain[i] = swept.get(i);
+      for (int pass = 0; pass < 2; ++pass) {
+        int corrected = 0;
+        for (std::size_t k = 0; k < model.spring_count(); ++k) {
+          if (!is_spring_alive(model, swept, k)) continue;
+          const int a = model.spring_a[k], b = model.spring_b[k];
+          const Vec3 d = plain[b] - plain[a];
+          const double max_len = 1.1 * model.spring_rest_length[k];  // provot_correct's test
+          corrected += d.x() * d.x() + d.y() * d.y() + d.z() * d.z() > max_len * max_len;
+          provot_correct(plain[a], model.pinned[a], plain[b], model.pinned[b], model.spring_rest_length[k]);
+        }
+        EXPECT_EQ(enforce_provot(model, swept), corrected) << w << " x " << h << " pass " << pass;
+        if (pass == 0) EXPECT_GT(corrected, stretched ? static_cast<int>(model.spring_count()) / 2 : 0);
+      }
+      bool same = true;
+      for (int i = 0; i < model.particle_count; ++i) same &= swept.get(i) == plain[i];
+      EXPECT_TRUE(same) << w << " x " << h << (stretched ? " stretched" : " knocked");
+    }
   }
 }
 

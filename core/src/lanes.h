@@ -98,6 +98,16 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
 #endif
 }
 
+// Bit l set where a[l] < b[l] (false with a NaN) and bit l of `within` is set.
+[[gnu::always_inline]] inline unsigned lanes_less(const Lanes& a, const Lanes& b, unsigned within) {
+#if defined(__AVX512F__)
+  return _mm512_mask_cmp_pd_mask(static_cast<__mmask8>(within), reinterpret_cast<const __m512d&>(a),
+                                 reinterpret_cast<const __m512d&>(b), _CMP_LT_OQ);
+#else
+  return lane_mask(a < b) & within;
+#endif
+}
+
 // Bit l set where v[l] != 0.0 (NaN included) and bit l of `within` is set.
 [[gnu::always_inline]] inline unsigned lanes_nonzero(const Lanes& v, unsigned within) {
 #if defined(__AVX512F__)

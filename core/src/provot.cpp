@@ -4,7 +4,9 @@
 #include "provot.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "clothsim/step.h"
 #include "lanes.h"
@@ -21,15 +23,15 @@ Positions positions_of(ClothState& state) {
   return {state.position[0].data(), state.position[1].data(), state.position[2].data()};
 }
 
-// Whether a spring of one family in slots [begin, end) may be longer than
-// 1.1 rest: the length squared against provot_limit_squared, (1.1 rest)^2
-// rounded down, which counts a torn spring as intact (a superset of the
-// springs over: the sweep tests those one by one with over_limit()).
-bool any_may_be_over(const Positions& p, std::ptrdiff_t off, const float* limit_squared, int begin, int end) {
+// The slots a of [begin, end), at most 64 of them, whose spring may be
+// longer than 1.1 rest, as bit a - begin: the length squared above
+// provot_limit_squared, (1.1 rest)^2 rounded down, which counts a torn
+// spring as intact (a superset of the springs over: the sweep tests those
+// one by one with over_limit()).
+std::uint64_t may_be_over(const Positions& p, std::ptrdiff_t off, const float* limit_squared, int begin,
+                          int end) {
   const double *x = p.x, *y = p.y, *z = p.z;
-  // whole vectors ORed into one mask (a sum of 0/1, as GCC vectorised the
-  // plain loop, ends in a horizontal add per call), then the rest one by one
-  LaneBits over = {};
+  std::uint64_t bits = 0;
   int a = begin;
   for (; a + lane_count <= end; a += lane_count) {
     Lanes xa, ya, za, xb, yb, zb;
@@ -38,14 +40,15 @@ bool any_may_be_over(const Positions& p, std::ptrdiff_t off, const float* limit_
     FloatLanes limit;
     load_lanes(limit, limit_squared + a);
     const Lanes dx = xb - xa, dy = yb - ya, dz = zb - za;
-    over |= dx * dx + dy * dy + dz * dz - __builtin_convertvector(limit, Lanes) > 0.0;
+    const unsigned over =
+        lanes_less(__builtin_convertvector(limit, Lanes), dx * dx + dy * dy + dz * dz, 0xffu);
+    bits |= static_cast<std::uint64_t>(over) << (a - begin);
   }
-  bool any = lane_mask(over) != 0;
   for (; a < end; ++a) {
     const double dx = x[a - off] - x[a], dy = y[a - off] - y[a], dz = z[a - off] - z[a];
-    any |= dx * dx + dy * dy + dz * dz - limit_squared[a] > 0.0;
+    bits |= static_cast<std::uint64_t>(dx * dx + dy * dy + dz * dz > limit_squared[a]) << (a - begin);
   }
-  return any;
+  return bits;
 }
 
 // One family's slots as the sweeps read them.
@@ -98,29 +101,28 @@ inline void correct_slot(const Positions& p, const std::uint8_t* pinned, const F
   p.x[b] = pb.x(), p.y[b] = pb.y(), p.z[b] = pb.z();
 }
 
-// The Provot sweep over one family's slots [begin, end), in order. Springs
-// are checked 64, then 8 at a time in vectorised passes, each made when the
-// sweep reaches them; only a group of 8 that may hold a spring over its
-// limit is walked one by one. A skipped spring is under its limit with the
-// positions it has when its turn comes, so skipping it changes nothing.
-// Returns the springs it corrected.
+// The Provot sweep over one family's slots [begin, end), in order, 64 at a
+// time: the slots whose spring may be over (may_be_over(), when the sweep
+// reaches them) are tested one by one, lowest first. A correction at slot a
+// moves a and b = a - off; of the springs on them only the one at a + off
+// (whose end b is a) is still ahead, so it is tested too. A skipped spring
+// is under its limit with the positions it has when its turn comes, so
+// skipping it changes nothing. Returns the springs it corrected.
 int provot_sweep(const ClothModel& model, ClothState& state, int family, int begin, int end) {
-  constexpr int chunk = 64, group = 8;
+  constexpr int chunk = 64;
   const Positions p = positions_of(state);
   const FamilyView v = view_of(model, state, family);
-  auto may_be_over = [&](int b, int e) { return any_may_be_over(p, v.off, v.limit_squared, b, e); };
   int corrected = 0;
   for (int c = std::max(begin, static_cast<int>(v.off)); c < end; c += chunk) {
     const int c_end = std::min(c + chunk, end);
-    if (!may_be_over(c, c_end)) continue;
-    for (int g = c; g < c_end; g += group) {
-      const int g_end = std::min(g + group, c_end);
-      if (!may_be_over(g, g_end)) continue;
-      for (int a = g; a < g_end; ++a) {
-        if (!over_limit(p, v, a)) continue;
-        correct_slot(p, model.pinned.data(), v, a);
-        ++corrected;
-      }
+    std::uint64_t ahead = may_be_over(p, v.off, v.limit_squared, c, c_end);
+    while (ahead != 0) {
+      const int a = c + std::countr_zero(ahead);
+      ahead &= ahead - 1;
+      if (!over_limit(p, v, a)) continue;
+      correct_slot(p, model.pinned.data(), v, a);
+      ++corrected;
+      if (a + v.off < c_end) ahead |= std::uint64_t{1} << (a + v.off - c);
     }
   }
   return corrected;
