@@ -56,6 +56,7 @@ nlohmann::json measure(const Row& row, int threads, int repeats, double chunk_se
   const StepProfile& prof = ws.profile;
   auto ms = [&](double seconds) { return 1e3 * seconds / static_cast<double>(prof.steps); };
   return {{"row", row.name},
+          {"solver", solver_name(p.solver)},
           {"particles", model.particle_count},
           {"ks", p.ks},
           {"stability_load", estimate_stability(model, p).load()},
@@ -80,6 +81,7 @@ int main(int argc, char** argv) {
   std::string json_path;
   std::vector<int> thread_counts{1, 2};
   std::vector<int> sizes{200, 400};
+  std::vector<std::string> solvers{"verlet", "xpbd"};
   int repeats = 5;
   double chunk = 0.4;
   bool small_only = false;
@@ -89,6 +91,8 @@ int main(int argc, char** argv) {
   app.add_option("--repeats", repeats, "Timed chunks per row; the median is reported (default 5)");
   app.add_option("--chunk", chunk, "Minimum wall seconds per timed chunk (default 0.4)");
   app.add_flag("--small-only", small_only, "Only the 50 x 50 rows");
+  app.add_option("--solvers", solvers, "Solvers to measure each row with (default verlet xpbd)")
+      ->check(CLI::IsMember({"verlet", "xpbd"}));
   CLI11_PARSE(app, argc, argv);
 
   std::vector<Row> rows;
@@ -112,18 +116,24 @@ int main(int argc, char** argv) {
     }
 
   nlohmann::json results = nlohmann::json::array();
-  std::printf("%-36s %7s %12s %8s  %s\n", "row", "threads", "steps/s", "RTF",
+  std::printf("%-36s %-6s %7s %12s %8s  %s\n", "row", "solver", "threads", "steps/s", "RTF",
               "ms/step: forces integrate self-coll colliders provot | peak MB");
-  for (const Row& row : rows) {
+  for (const Row& base : rows) {
+    for (const std::string& solver : solvers) {
+    Row row = base;
+    use_solver(row.scene, *solver_from_name(solver));
+    // the stable-ks rows are the explicit step's limit: xpbd has none
+    if (row.scene.params.solver == Solver::xpbd && row.name.find(" ks ") != std::string::npos) continue;
     for (int t : thread_counts) {
       const nlohmann::json r = measure(row, t, repeats, chunk);
       const auto& st = r["stage_ms"];
-      std::printf("%-36s %7d %12.0f %8.2f  %.4f %.4f %.4f %.4f %.4f | %.0f\n", row.name.c_str(), t,
+      std::printf("%-36s %-6s %7d %12.0f %8.2f  %.4f %.4f %.4f %.4f %.4f | %.0f\n", row.name.c_str(), solver.c_str(), t,
                   r["steps_per_second"].get<double>(), r["realtime_factor"].get<double>(),
                   st["forces"].get<double>(), st["integrate"].get<double>(), st["self_collision"].get<double>(),
                   st["colliders"].get<double>(), st["provot"].get<double>(), r["peak_rss_mb"].get<double>());
       std::fflush(stdout);
       results.push_back(r);
+    }
     }
   }
   if (!json_path.empty()) std::ofstream(json_path) << results.dump(2) << "\n";

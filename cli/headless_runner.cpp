@@ -10,6 +10,7 @@
 
 #include "clothsim/atomic_file.h"
 #include "clothsim/cloth_metrics.h"
+#include "clothsim/crossings.h"
 #include "clothsim/errors.h"
 #include "clothsim/obj_sequence.h"
 #include "clothsim/scene.h"
@@ -69,6 +70,7 @@ nlohmann::json vec_json(const Vec3& v) { return nlohmann::json::array({v.x(), v.
 int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& progress_out) {
   Scene scene = load_scene(o.scene_path);
   if (o.seed) scene.cloth.seed = *o.seed;
+  if (o.solver) use_solver(scene, *o.solver);
   if (o.export_every < 1) throw Error("--every must be >= 1");
   const long total_frames = frames_to_run(o, scene.params);
   const ClothModel model = build_cloth_model(scene.cloth);
@@ -100,6 +102,7 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
   const bool finite = all_finite(state) && !instability.unstable;
   nlohmann::json summary = {
       {"scene", o.scene_path.string()},
+      {"solver", solver_name(scene.params.solver)},
       {"frames", frame},
       {"steps", state.step_count},
       {"simulated_seconds", state.time},
@@ -116,6 +119,7 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
     summary["centroid"] = vec_json(centroid(state));
     summary["lowest_point"] = vec_json(lowest_point(state));
     summary["max_stretch"] = max_stretch(model, state);
+    summary["edges_through_triangles"] = count_edges_through_triangles(model, state);
   } else {
     summary["centroid"] = summary["lowest_point"] = summary["max_stretch"] = nullptr;
   }
@@ -123,6 +127,8 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
     summary["unstable"] = {{"step", instability.step}, {"particle", instability.particle},
                            {"reason", instability.reason}};
   }
+  if (scene.params.solver == Solver::xpbd)
+    summary["xpbd"] = {{"neighbour_builds", ws.xpbd.builds}, {"neighbour_pairs", ws.xpbd.pair_i.size()}};
   const StepProfile& prof = ws.profile;
   summary["stage_ms_per_step"] = {
       {"forces", 1e3 * prof.forces / std::max<double>(1, prof.steps)},

@@ -6,6 +6,8 @@
 #include <iosfwd>
 #include <optional>
 
+#include "clothsim/sim_params.h"
+
 namespace clothsim {
 
 struct HeadlessOptions {
@@ -18,6 +20,7 @@ struct HeadlessOptions {
   std::filesystem::path summary_path;    // empty: printed only
   bool force = false;                    // write into a non-empty export directory
   int threads = 0;                       // 0: the stepper's choice (StepWorkspace::threads)
+  std::optional<Solver> solver;          // overrides the scene's "solver"
   bool progress_bar = false;             // redraw a bar (a terminal) or print a line every few seconds
 };
 

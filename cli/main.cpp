@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   std::optional<long> frames;
   std::optional<double> seconds;
   std::optional<std::uint64_t> seed;
-  std::string export_dir, summary_file, screenshot, keys, mouse, record_dir;
+  std::string export_dir, summary_file, screenshot, keys, mouse, record_dir, solver;
 
   app.add_option("-f,--file", scene_file, "Scene JSON file to open (default: scene/pinned2.json)");
   app.add_flag("--headless", headless, "Simulate without a window and print a summary");
@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
   app.add_option("--every", run.export_every, "Export every K-th frame (default 1)");
   app.add_option("--summary", summary_file, "Also write the summary as JSON to this file");
   app.add_flag("--force", run.force, "Allow writing into an existing, non-empty export directory");
+  app.add_option("--solver", solver, "Solver: verlet (the assignment's) or xpbd (small steps); overrides the scene")
+      ->check(CLI::IsMember({"verlet", "xpbd"}));
   app.add_option("--threads", run.threads, "Threads for the stepper (default: one below 20,000 masses, all cores above)");
   app.add_option("--screenshot", screenshot, "Viewer: save a PNG after --frames frames, then exit");
   app.add_option("--keys", keys,
@@ -57,6 +59,7 @@ int main(int argc, char** argv) {
   try {
     const std::filesystem::path scene =
         scene_file.empty() ? clothsim::default_scene_path() : std::filesystem::path(scene_file);
+    if (!solver.empty()) run.solver = clothsim::solver_from_name(solver);
     if (headless) {
       run.scene_path = scene;
       run.frames = frames;
@@ -81,6 +84,7 @@ int main(int argc, char** argv) {
     view.export_every = run.export_every;
     view.force = run.force;
     view.threads = run.threads;
+    view.solver = run.solver;
     return clothsim::run_viewer(view);
 #else
     std::cerr << "clothsim: this build has no viewer; use --headless\n";

@@ -26,6 +26,9 @@ add_library(clothsim_core
   src/motion.cpp
   src/shading.cpp
   src/stability.cpp
+  src/xpbd/xpbd_step.cpp
+  src/xpbd/distance_constraints.cpp
+  src/xpbd/self_contacts.cpp
 )
 target_include_directories(clothsim_core PUBLIC include)
 target_link_libraries(clothsim_core

@@ -25,6 +25,7 @@ set(CORE_TESTS
   motion_test
   spin_barrier_test
   stability_test
+  xpbd_test
 )
 # Minutes under the sanitizers: the sanitizer run leaves these out (label slow).
 set(SLOW_TESTS reference_step_test scenes_end_to_end_test robust_self_collision_test)
@@ -41,6 +42,8 @@ foreach(t ${CORE_TESTS})
   gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "${TEST_ENV}" LABELS "${labels}" TIMEOUT 900)
 endforeach()
+# the xpbd test reaches the solver's internal sweeps (core/src/xpbd)
+target_include_directories(xpbd_test PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
 # GCC 12 warns inside its own AVX-512 intrinsics where Eigen's eigen solver inlines them
 set_source_files_properties(stability_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "clothsim/bvh.h"
+#include "clothsim/tearing.h"
 
 namespace clothsim {
 
@@ -52,6 +53,67 @@ int count_crossings(const ClothModel& model, const ClothState& state) {
     }
   }
   return crossings;
+}
+
+namespace {
+
+// Six times the signed volume of the tetrahedron (a, b, c, d).
+double volume6(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) { return (b - a).cross(c - a).dot(d - a); }
+
+std::vector<std::array<int, 2>> mesh_edges(const ClothModel& model, const ClothState& state) {
+  std::vector<std::array<int, 2>> edges;
+  for (std::size_t t = 0; t < model.triangles.size(); ++t) {
+    if (!triangle_intact(model, state, t)) continue;
+    const auto& tri = model.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      const int u = tri[k], v = tri[(k + 1) % 3];
+      edges.push_back({std::min(u, v), std::max(u, v)});
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+
+}  // namespace
+
+bool segment_through_triangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const double vp = volume6(a, b, c, p), vq = volume6(a, b, c, q);
+  if (!((vp < 0.0 && vq > 0.0) || (vp > 0.0 && vq < 0.0))) return false;
+  const double e0 = volume6(p, q, a, b), e1 = volume6(p, q, b, c), e2 = volume6(p, q, c, a);
+  return (e0 > 0.0 && e1 > 0.0 && e2 > 0.0) || (e0 < 0.0 && e1 < 0.0 && e2 < 0.0);
+}
+
+int count_mesh_edges(const ClothModel& model, const ClothState& state) {
+  return static_cast<int>(mesh_edges(model, state).size());
+}
+
+int count_edges_through_triangles(const ClothModel& model, const ClothState& state) {
+  std::vector<int> intact;
+  std::vector<Aabb> boxes;
+  for (std::size_t t = 0; t < model.triangles.size(); ++t) {
+    if (!triangle_intact(model, state, t)) continue;
+    Aabb box;
+    for (int v : model.triangles[t]) box.grow(state.get(v));
+    intact.push_back(static_cast<int>(t));
+    boxes.push_back(box);
+  }
+  if (intact.empty()) return 0;
+  Bvh bvh;
+  bvh.build(boxes);
+  int through = 0;
+  for (const auto& [u, v] : mesh_edges(model, state)) {
+    const Vec3 p = state.get(u), q = state.get(v);
+    bool found = false;
+    bvh.for_each_overlapping(p.cwiseMin(q), p.cwiseMax(q), [&](int k) {
+      if (found) return;
+      const auto& tri = model.triangles[intact[k]];
+      if (tri[0] == u || tri[1] == u || tri[2] == u || tri[0] == v || tri[1] == v || tri[2] == v) return;
+      found = segment_through_triangle(p, q, state.get(tri[0]), state.get(tri[1]), state.get(tri[2]));
+    });
+    through += found;
+  }
+  return through;
 }
 
 }  // namespace clothsim

@@ -425,8 +425,19 @@ void read_simulation_keys(const Reader& r, const json& root, Scene& scene) {
   if (root.contains("wind")) params.wind = read_wind(r, root["wind"]);
   if (root.contains("frames_per_sec"))
     params.frames_per_sec = static_cast<int>(r.integer(root["frames_per_sec"], "frames_per_sec", 1, 100000));
-  if (root.contains("simulation_steps"))
+  if (root.contains("simulation_steps")) {
     params.simulation_steps = static_cast<int>(r.integer(root["simulation_steps"], "simulation_steps", 1, 100000));
+    params.damping_steps = params.simulation_steps;
+    scene.sets_simulation_steps = true;
+  }
+  if (root.contains("solver")) {
+    const json& v = root["solver"];
+    const std::optional<Solver> solver = v.is_string() ? solver_from_name(v.get<std::string>()) : std::nullopt;
+    if (!solver) r.fail("solver", "expected \"verlet\" or \"xpbd\", got " + describe(v));
+    use_solver(scene, *solver);
+  }
+  if (root.contains("self_friction"))
+    params.self_friction = r.number_in(root["self_friction"], "self_friction", 0.0, 1.0, "in [0, 1]");
   if (root.contains("gravity")) params.gravity = r.vec3(root["gravity"], "gravity");
   if (root.contains("seed")) {
     const json& s = root["seed"];
@@ -457,7 +468,8 @@ Scene parse_scene(std::string_view json_text, const std::string& source) {
   if (!root.is_object()) r.fail("", "expected a JSON object at the top level, got " + describe(root));
   r.reject_unknown_keys(root, "",
                         {"cloth", "sphere", "plane", "box", "capsule", "mesh", "frames_per_sec",
-                         "simulation_steps", "gravity", "seed", "self_collision", "wind", "shading", "description"});
+                         "simulation_steps", "gravity", "seed", "self_collision", "self_friction", "solver", "wind",
+                         "shading", "description"});
   Scene scene;
   scene.source = source;
   read_cloth(r, r.required(root, "", "cloth"), scene);
@@ -487,6 +499,11 @@ Scene parse_scene(std::string_view json_text, const std::string& source) {
   if (root.contains("description") && !root["description"].is_string())
     r.fail("description", "expected a string, got " + describe(root["description"]));
   return scene;
+}
+
+void use_solver(Scene& scene, Solver solver) {
+  scene.params.solver = solver;
+  if (!scene.sets_simulation_steps) scene.params.simulation_steps = default_simulation_steps(solver);
 }
 
 Scene load_scene(const std::filesystem::path& path) {

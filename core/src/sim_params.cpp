@@ -4,8 +4,24 @@
 #include <string>
 
 #include "clothsim/errors.h"
+#include "clothsim/xpbd.h"
 
 namespace clothsim {
+
+const char* solver_name(Solver solver) { return solver == Solver::xpbd ? "xpbd" : "verlet"; }
+
+std::optional<Solver> solver_from_name(std::string_view name) {
+  if (name == "verlet") return Solver::verlet;
+  if (name == "xpbd") return Solver::xpbd;
+  return std::nullopt;
+}
+
+int default_simulation_steps(Solver solver) { return solver == Solver::xpbd ? xpbd_default_substeps : 30; }
+
+double SimParams::velocity_kept_per_step() const {
+  const double keep = 1.0 - damping / 100.0;
+  return simulation_steps == damping_steps ? keep : std::pow(keep, static_cast<double>(damping_steps) / simulation_steps);
+}
 
 bool SimParams::spring_type_enabled(int type) const {
   switch (type) {
@@ -24,6 +40,7 @@ void SimParams::validate() const {
   require(std::isfinite(damping) && damping >= 0 && damping <= 100, "damping must be in [0, 100] percent");
   require(frames_per_sec >= 1, "frames_per_sec must be >= 1");
   require(simulation_steps >= 1, "simulation_steps must be >= 1");
+  require(damping_steps >= 1, "damping_steps must be >= 1");
   require(gravity.allFinite(), "gravity must be finite");
   require(wind.direction.allFinite() && std::abs(wind.direction.norm() - 1.0) < 1e-9,
           "wind.direction must be a unit vector");
@@ -37,6 +54,7 @@ void SimParams::validate() const {
           "wind.drag_coefficient must be in [0, 10]");
   require(std::isfinite(wind.lift_coefficient) && wind.lift_coefficient >= 0 && wind.lift_coefficient <= 10,
           "wind.lift_coefficient must be in [0, 10]");
+  require(std::isfinite(self_friction) && self_friction >= 0 && self_friction <= 1, "self_friction must be in [0, 1]");
   // <= 1 would tear the cloth at rest
   require(tear_stretch == 0.0 || (std::isfinite(tear_stretch) && tear_stretch > 1.0),
           "tear_stretch must be 0 (no tearing) or a finite number > 1 (x rest length)");

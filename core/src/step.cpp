@@ -22,6 +22,7 @@
 #include "point_self_collision.h"
 #include "provot.h"
 #include "step_formulas.h"
+#include "xpbd/xpbd_step.h"
 
 namespace clothsim {
 namespace {
@@ -454,6 +455,7 @@ Instability check_stability(const ClothModel& model, const ClothState& state) {
 
 void simulate_steps(const ClothModel& model, const Colliders& colliders, const SimParams& params,
                     ClothState& state, StepWorkspace& ws, int steps) {
+  if (params.solver == Solver::xpbd) return xpbd_simulate_steps(model, colliders, params, state, ws, steps);
   const int n = model.particle_count;
   const bool self_collision = params.self_collision != SelfCollisionMode::off;
   const bool wind = params.wind.enabled();

@@ -139,6 +139,13 @@ void Panel::draw_parameters(SimSession& session) {
   SimParams edited = session.params();
   bool changed = false;
 
+  // verlet: the assignment's step; xpbd: small substeps for large cloth (docs/solvers.md)
+  int solver = static_cast<int>(edited.solver);
+  if (ImGui::Combo("Solver", &solver, "verlet\0xpbd\0")) {
+    session.use_solver(static_cast<Solver>(solver));
+    return;
+  }
+
   ImGui::Separator();
   ImGui::TextUnformatted("Spring types");
   changed |= ImGui::Checkbox("Structural", &edited.enable_structural);

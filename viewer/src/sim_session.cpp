@@ -56,6 +56,11 @@ StabilityEstimate SimSession::stability() {
   return estimate_stability(model_, p, fastest_mode_);
 }
 
+void SimSession::use_solver(Solver solver) {
+  clothsim::use_solver(scene_, solver);
+  restart();
+}
+
 void SimSession::restart() {
   // the scene's pins and collider placement, and nothing held
   grabbed_.reset();

@@ -22,6 +22,7 @@ int run_viewer(const ViewerOptions& options) {
 
   // the scene first: its errors do not need a display
   SimSession session(options.scene_path, options.seed, options.threads);
+  if (options.solver) session.use_solver(*options.solver);
 
   std::string error;
   const bool scripted = options.frames.has_value();

@@ -20,7 +20,12 @@ struct Scene {
   SimParams params;
   Colliders colliders;
   ShadingSpec shading;  // how the viewer draws it (the "shading" key)
+  bool sets_simulation_steps = false;  // the file gives simulation_steps (else the solver's default)
 };
+
+// Switches the scene to `solver` (the --solver flag, the panel): where the
+// file gives no simulation_steps, the steps per frame become that solver's default.
+void use_solver(Scene& scene, Solver solver);
 
 // Grids whose estimated memory exceeds this are refused (bytes).
 inline constexpr double max_scene_memory_bytes = 2.0 * 1024 * 1024 * 1024;

@@ -11,6 +11,7 @@
 #include "clothsim/robust_self_collision.h"
 #include "clothsim/sim_params.h"
 #include "clothsim/spatial_hash.h"
+#include "clothsim/xpbd.h"
 
 namespace clothsim {
 
@@ -40,6 +41,7 @@ struct StepWorkspace {
   std::vector<std::uint8_t> bucket_touched_last_step;
   SpatialHash hash;
   RobustSelfCollisionWorkspace robust;  // SelfCollisionMode::robust's hash
+  XpbdWorkspace xpbd;                   // the xpbd solver's (empty until it steps)
   StepProfile profile;
   int provot_corrections = 0;  // springs Provot corrected in the last step (whether threads share it)
   // 0: the stepper's choice (one thread below 20,000 masses, else OpenMP's

@@ -34,6 +34,10 @@ class SimSession {
   // the one-line error; returns an empty string on success.
   std::string try_load(const std::filesystem::path& path);
 
+  // Switches the solver (clothsim::use_solver: the steps per frame follow it
+  // where the scene file sets none) and restarts.
+  void use_solver(Solver solver);
+
   // Back to the model's initial state (the parameters as edited are kept).
   void restart();
   // Runs params().simulation_steps steps. Returns false (and stops advancing)
@@ -48,6 +52,7 @@ class SimSession {
   const ClothState& state() const { return state_; }
   const Colliders& colliders() const { return scene_.colliders; }
   const ShadingSpec& shading() const { return scene_.shading; }
+  const Scene& scene() const { return scene_; }
   SimParams& params() { return scene_.params; }
   const SimParams& params() const { return scene_.params; }
   const std::filesystem::path& scene_path() const { return path_; }

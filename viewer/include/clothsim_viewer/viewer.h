@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "clothsim/sim_params.h"
+
 namespace clothsim {
 
 struct ViewerOptions {
@@ -21,6 +23,7 @@ struct ViewerOptions {
   long export_every = 1;             // every K-th simulated frame
   bool force = false;                // export into a non-empty directory
   int threads = 0;                   // stepper threads; 0 = the stepper's choice (StepWorkspace::threads)
+  std::optional<Solver> solver;      // overrides the first scene's "solver"
 };
 
 // Opens the window and runs until ESC, closing the window, or `frames`.

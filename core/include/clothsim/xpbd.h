@@ -1,0 +1,78 @@
+#pragma once
+// The xpbd solver (docs/solvers.md): each step of params.dt() is one
+// substep of Macklin et al.'s "Small Steps" (SCA 2019): a damped Verlet
+// prediction under gravity and wind, one Gauss-Seidel pass over the springs
+// as compliant distance constraints (XPBD, MIG 2016) with the 10% stretch
+// limit as a hard one, self-contacts from a neighbour list, then the
+// colliders and tearing.
+#include <cstdint>
+#include <vector>
+
+#include "clothsim/cloth_model.h"
+#include "clothsim/cloth_state.h"
+#include "clothsim/sim_params.h"
+
+namespace clothsim {
+
+// Steps per frame the xpbd solver takes where a scene sets no
+// simulation_steps (docs/solvers.md has the quality it gives).
+inline constexpr int xpbd_default_substeps = 10;
+
+// How the xpbd solver keeps the cloth off itself (docs/solvers.md).
+struct XpbdContactRule {
+  double distance = 0;  // m: two masses not joined by a spring stay this far apart
+  double margin = 0;    // m: neighbour lists hold pairs within distance + margin
+  double max_move = 0;  // m: a mass with neighbours moves at most this far in a substep's prediction
+};
+
+// distance = max(2 thickness, 0.9 x the grid spacing): 2 thickness where
+// that is enough to hold, else close enough that no mass fits through a
+// cell of the grid (the farthest point of a cell stretched to the limit is
+// 0.78 spacings from its nearest corner); margin = distance;
+// max_move = distance / 2, so two masses close in by at most one distance a
+// substep and no contact is stepped over.
+XpbdContactRule xpbd_contact_rule(const ClothModel& model);
+
+// What the xpbd solver keeps between substeps: its neighbour list and the
+// positions it was built at. Sized on the first xpbd step; no allocation
+// after that unless the list outgrows its capacity.
+struct XpbdWorkspace {
+  // pairs (pair_i[k], pair_j[k]), i < j, within distance + margin at the
+  // build, sorted by i then j, and their contact distance (m)
+  std::vector<int> pair_i, pair_j;
+  std::vector<double> pair_distance;
+  std::vector<std::uint8_t> has_neighbours;  // per mass: in some pair (its prediction is capped)
+  Coords built_at;                           // positions when the list was built
+  bool built = false;
+  std::uint64_t builds = 0;                  // rebuilds since the workspace was made (a test reads it)
+  // the hash behind the build: masses sorted by cell
+  struct Cell {
+    std::int64_t x, y, z;
+  };
+  std::vector<Cell> mass_cell;
+  std::vector<std::uint32_t> cell_start, cell_entries;
+  std::vector<std::uint64_t> entry_cell;
+  std::vector<std::uint64_t> pair_key;  // (i << 32 | j), sorted
+  // tethers (long-range attachments): for mass i, tether_pin[k] and
+  // tether_length[k] for k in [tether_start[i], tether_start[i + 1]);
+  // made again when the pins change
+  std::vector<int> tether_start, tether_pin;
+  std::vector<double> tether_length;
+  std::vector<std::uint8_t> tethered_pins;  // the model's pinned flags they were made for
+  // each thread's row of moves for the families along rows (two phases)
+  std::vector<double> row_scratch;
+};
+
+// Contact push and friction for one pair (pure, for tests): moves pi and pj
+// (inverse-mass shares wi, wj in {0, 1}) apart to `distance` along their
+// line, and removes `friction` of their relative sliding since pi0, pj0 (the
+// positions at the substep's start). Returns whether they were in contact.
+bool xpbd_contact(Vec3& pi, Vec3& pj, const Vec3& pi0, const Vec3& pj0, double wi, double wj, double distance,
+                  double friction);
+
+// One spring as a distance constraint (pure, for tests): moves pa and pb
+// (free weights wa, wb in {0, 1}) by one XPBD projection with stiffness
+// gain = w k h^2 (w the inverse mass), then no farther apart than 1.1 rest.
+void xpbd_distance(Vec3& pa, Vec3& pb, double wa, double wb, double rest_length, double gain, bool compliant);
+
+}  // namespace clothsim

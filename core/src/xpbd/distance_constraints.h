@@ -1,0 +1,47 @@
+#pragma once
+// The springs as XPBD distance constraints, swept family by family in two
+// colours each (independent sets: no two springs of a colour share a mass),
+// so one sweep of a colour is Gauss-Seidel and its springs may run in any
+// order, in vectors or on several threads, with the same bits.
+#include "clothsim/cloth_model.h"
+#include "clothsim/cloth_state.h"
+#include "clothsim/sim_params.h"
+#include "clothsim/xpbd.h"
+
+namespace clothsim::xpbd {
+
+// What one substep's constraint sweeps need besides the cloth.
+struct ConstraintGains {
+  double gain = 0;  // w k h^2: the spring's stiffness over the substep, per unit inverse-mass share
+  bool compliant[spring_family_count] = {};  // family enabled: the compliant step; else only the 10% limit
+};
+ConstraintGains constraint_gains(const ClothModel& model, const SimParams& params);
+
+// Rows [row_begin, row_end) of one colour of family f: the springs whose
+// slot a lies in those rows. `scratch` holds row_scratch_size() doubles of
+// the calling thread's own (a family along rows sweeps in two phases).
+void sweep_family_colour(const ClothModel& model, const ConstraintGains& gains, ClothState& state, int family,
+                         int colour, int row_begin, int row_end, double* scratch);
+inline int row_scratch_size(const ClothModel& model) { return 6 * (model.num_width_points + 2); }
+
+// The rows a colour of family f has springs in, as [begin, end): all rows
+// with slots, for a family along rows (its colours alternate along x).
+struct RowSpan {
+  int begin, end;
+};
+RowSpan family_rows(const ClothModel& model, int family);
+
+// Long-range attachments (Kim, Chentanez and Müller 2012): each free mass
+// no farther from each of its nearest pins (up to tether_pins_per_mass) than
+// 1.1 x their rest distance, which the 10% limit on every spring implies
+// (no path of springs between them is longer) but a pass over the springs
+// reaches only a few springs from the pin. Made for the model's pins now.
+inline constexpr int tether_pins_per_mass = 4;
+void make_tethers(const ClothModel& model, XpbdWorkspace& ws);
+// Masses [begin, end) pulled back within their tethers (the pins do not move).
+void pull_tethers(const ClothModel& model, ClothState& state, const XpbdWorkspace& ws, int begin, int end);
+
+// Every family, both colours, all rows, on the calling thread.
+void sweep_all_families(const ClothModel& model, const ConstraintGains& gains, ClothState& state, double* scratch);
+
+}  // namespace clothsim::xpbd

@@ -1,0 +1,28 @@
+#pragma once
+// The xpbd solver's self-collision: a neighbour list of mass pairs within
+// the contact distance plus a margin, built from a hash grid, and the
+// contacts of those pairs projected in list order (Gauss-Seidel).
+#include "clothsim/cloth_model.h"
+#include "clothsim/cloth_state.h"
+#include "clothsim/xpbd.h"
+
+namespace clothsim::xpbd {
+
+// Whether the list built at ws.built_at still holds every pair that can be
+// in contact at `state`: no two masses have moved more than the margin
+// closer since, as every mass moved at most margin / 2, or all their
+// displacements fit in a box of diagonal margin.
+bool neighbours_still_valid(const ClothState& state, const XpbdWorkspace& ws, const XpbdContactRule& rule);
+
+// Rebuilds the list at the state's positions: pairs i < j within
+// rule.distance + rule.margin, except grid neighbours (a spring's length
+// apart at most, one row or column away), each with its contact distance,
+// min(rule.distance, the pair's rest distance).
+void build_neighbours(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
+                      XpbdWorkspace& ws);
+
+// Every listed pair's contact in list order; `start` holds the positions at
+// the substep's start (state.last_position), for friction.
+void project_contacts(const ClothModel& model, ClothState& state, const XpbdWorkspace& ws, double friction);
+
+}  // namespace clothsim::xpbd

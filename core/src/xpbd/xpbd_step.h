@@ -1,0 +1,12 @@
+#pragma once
+// The xpbd solver's entry point; step.cpp's simulate_steps() calls it when
+// params.solver is Solver::xpbd.
+#include "clothsim/step.h"
+
+namespace clothsim {
+
+// `steps` substeps of params.dt() each.
+void xpbd_simulate_steps(const ClothModel& model, const Colliders& colliders, const SimParams& params,
+                         ClothState& state, StepWorkspace& ws, int steps);
+
+}  // namespace clothsim

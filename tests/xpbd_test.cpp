@@ -1,0 +1,309 @@
+// The xpbd solver: its constraint and contact functions against hand
+// computation, its colour sweeps against a plain loop, and the physics the
+// issue asks of it (free fall, pins, drapes against the verlet solver, no
+// crossing, every collider) on the shipped scenes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+
+#include "clothsim/cloth_metrics.h"
+#include "clothsim/crossings.h"
+#include "clothsim/errors.h"
+#include "clothsim/scene.h"
+#include "clothsim/step.h"
+#include "clothsim/xpbd.h"
+#include "expect_vec3.h"
+#include "test_support.h"
+#include "xpbd/distance_constraints.h"
+
+namespace clothsim {
+namespace {
+
+using Sim = test::Run;
+using test::shipped_scene;
+
+Scene as_xpbd(Scene s) {
+  use_solver(s, Solver::xpbd);
+  return s;
+}
+
+TEST(XpbdDistance, MovesBothEndsByTheCompliantShareAlongTheirLine) {
+  // rest 1, length 2, gain 1: n gain / (n gain + 1) = 2/3 of the stretch goes, so the
+  // length becomes 2 - 2/3 = 4/3 < 1.1? no: min(4/3, 1.1) = 1.1, the limit holds it
+  Vec3 a(2, 0, 0), b(0, 0, 0);
+  xpbd_distance(a, b, 1, 1, 1.0, 1.0, true);
+  EXPECT_DOUBLE_EQ(a.x() - b.x(), 1.1);
+  EXPECT_DOUBLE_EQ(a.x() + b.x(), 2.0);  // half each
+  // a softer stretch: length 1.05, gain 0.5: n gain = 1, so half of 0.05 goes
+  Vec3 c(1.05, 0, 0), d(0, 0, 0);
+  xpbd_distance(c, d, 1, 1, 1.0, 0.5, true);
+  EXPECT_NEAR(c.x() - d.x(), 1.025, 1e-15);
+  EXPECT_NEAR(c.x(), 1.0375, 1e-15);
+}
+
+TEST(XpbdDistance, APinnedEndStaysAndADisabledSpringKeepsOnlyTheLimit) {
+  Vec3 a(0, 3, 0), b(0, 0, 0);
+  xpbd_distance(a, b, 1, 0, 2.0, 1e9, true);  // b pinned: a goes all the way, to rest
+  EXPECT_EQ(b, Vec3(0, 0, 0));
+  EXPECT_NEAR(a.y(), 2.0, 1e-8);
+  Vec3 c(0, 1.05, 0), d(0, 0, 0);
+  xpbd_distance(c, d, 1, 1, 1.0, 1e9, false);  // not compliant: 1.05 is within the limit
+  EXPECT_EQ(c.y(), 1.05);
+  Vec3 e(0, 1.5, 0), f(0, 0, 0);
+  xpbd_distance(e, f, 1, 1, 1.0, 0.0, false);
+  EXPECT_DOUBLE_EQ(e.y() - f.y(), 1.1);
+}
+
+TEST(XpbdContact, PushesApartToTheDistanceAndFrictionStopsSliding) {
+  Vec3 pi(0, 0.01, 0), pj(0, 0, 0);
+  const Vec3 pi0 = pi, pj0 = pj;
+  EXPECT_TRUE(xpbd_contact(pi, pj, pi0, pj0, 1, 1, 0.03, 0.0));
+  EXPECT_NEAR(pi.y(), 0.02, 1e-15);
+  EXPECT_NEAR(pj.y(), -0.01, 1e-15);
+  EXPECT_FALSE(xpbd_contact(pi, pj, pi0, pj0, 1, 1, 0.02, 0.0));  // apart: untouched
+  EXPECT_NEAR(pi.y(), 0.02, 1e-15);
+  // sliding along x relative to each other while touching; friction 1 takes
+  // all of the sliding across their line away, and none along it
+  const Vec3 qi0(0, 0.01, 0), qj0(0, 0, 0);
+  Vec3 qi(0.01, 0.01, 0), qj(-0.005, 0, 0);
+  const Vec3 normal = (qi - qj).normalized();
+  xpbd_contact(qi, qj, qi0, qj0, 1, 1, 0.03, 1.0);
+  const Vec3 slide = (qi - qi0) - (qj - qj0);
+  EXPECT_NEAR((slide - slide.dot(normal) * normal).norm(), 0.0, 1e-15);
+  EXPECT_GT(slide.dot(normal), 0.0);
+  // a pinned mass is not moved
+  Vec3 ri(0, 0.01, 0), rj(0, 0, 0);
+  xpbd_contact(ri, rj, ri, rj, 1, 0, 0.03, 0.5);
+  EXPECT_EQ(rj, Vec3(0, 0, 0));
+  EXPECT_NEAR(ri.y(), 0.03, 1e-15);
+}
+
+TEST(XpbdContactRule, TakesTwiceTheThicknessOrNinetyPercentOfTheSpacing) {
+  Scene s = shipped_scene("selfCollision.json");
+  EXPECT_DOUBLE_EQ(xpbd_contact_rule(build_cloth_model(s.cloth)).distance, 2 * 0.0095);
+  s.cloth.thickness = 0.001;
+  const XpbdContactRule thin = xpbd_contact_rule(build_cloth_model(s.cloth));
+  EXPECT_DOUBLE_EQ(thin.distance, 0.9 / 49);
+  EXPECT_DOUBLE_EQ(thin.max_move, 0.45 / 49);
+}
+
+// Every colour sweep against xpbd_distance over the same springs, one by one.
+TEST(XpbdSweeps, EachColourGivesAPlainLoopsBits) {
+  Scene s = shipped_scene("pinned2.json");
+  s.cloth.num_width_points = 13;
+  s.cloth.num_height_points = 11;
+  s.cloth.pinned = {{0, 0}, {12, 0}};
+  const ClothModel model = build_cloth_model(s.cloth);
+  ClothState state = model.initial_state();
+  for (int i = 0; i < model.particle_count; ++i)  // every spring off its rest length
+    state.set(i, state.get(i) * 1.08 + Vec3(0.003 * std::sin(i), 0.002 * std::cos(3 * i), 0.004 * std::sin(7 * i)));
+  state.spring_alive[2][40] = 0.0f;  // one torn spring
+  const xpbd::ConstraintGains gains = xpbd::constraint_gains(model, s.params);
+  std::vector<double> scratch(xpbd::row_scratch_size(model));
+  for (int f = 0; f < spring_family_count; ++f) {
+    const SpringFamily& fam = model.spring_families[f];
+    for (int colour = 0; colour < 2; ++colour) {
+      ClothState plain = state;
+      for (int a = 0; a < model.particle_count; ++a) {
+        if (fam.exists[a] == 0.0 || state.spring_alive[f][a] == 0.0f) continue;
+        const int x = a % 13, y = a / 13;
+        const int chain = fam.dy == 0 ? x / std::abs(fam.dx) : y / std::abs(fam.dy);
+        if ((chain & 1) != colour) continue;
+        const int b = static_cast<int>(a - fam.offset);
+        Vec3 pa = plain.get(a), pb = plain.get(b);
+        xpbd_distance(pa, pb, model.free_weight[a], model.free_weight[b], fam.rest_length[a], gains.gain,
+                      gains.compliant[f]);
+        plain.set(a, pa);
+        plain.set(b, pb);
+      }
+      const xpbd::RowSpan rows = xpbd::family_rows(model, f);
+      xpbd::sweep_family_colour(model, gains, state, f, colour, rows.begin, rows.end, scratch.data());
+      for (int i = 0; i < model.particle_count; ++i)
+        ASSERT_EQ(state.get(i), plain.get(i)) << "family " << f << " colour " << colour << " mass " << i;
+    }
+  }
+}
+
+// With no spring stretched and nothing touched, each mass follows the
+// solver's damped Verlet prediction: v_k = keep v_(k-1) + g h^2, x_n = x_0 + sum v_k.
+TEST(XpbdSolver, FreeFallFollowsItsIntegratorsClosedForm) {
+  Scene s = as_xpbd(shipped_scene("pinned2.json"));
+  s.cloth.pinned.clear();
+  s.params.self_collision = SelfCollisionMode::off;
+  Sim run(s);
+  const Vec3 start = run.state.get(77);
+  run.frames(90);  // one second
+  // the damping is the scene's 0.2% per step of the verlet solver's 30 a frame, over 10 substeps
+  const double keep = std::pow(1.0 - s.params.damping / 100.0, 3.0), h = s.params.dt(), g = s.params.gravity.y();
+  double v = 0.0, fall = 0.0;
+  for (std::uint64_t k = 0; k < run.state.step_count; ++k) {
+    v = keep * v + g * h * h;
+    fall += v;
+  }
+  EXPECT_EQ(run.state.step_count, 900u);
+  EXPECT_NEAR(run.state.get(77).y(), start.y() + fall, 1e-9);
+  EXPECT_NEAR(run.state.get(77).x(), start.x(), 1e-9);
+  // the damping keeps it short of 1/2 g t^2 = 4.9 m
+  EXPECT_LT(-fall, 4.9);
+}
+
+TEST(XpbdSolver, PinsStayExactly) {
+  Sim run(as_xpbd(shipped_scene("pinned4.json")));
+  const ClothState start = run.state;
+  run.frames(90);
+  int pins = 0;
+  for (int i = 0; i < run.model.particle_count; ++i) {
+    if (!run.model.pinned[i]) continue;
+    ++pins;
+    EXPECT_EQ(run.state.get(i), start.get(i));
+  }
+  EXPECT_EQ(pins, 4);
+}
+
+double rms_distance(const ClothState& a, const ClothState& b, double* max_out) {
+  double sum = 0.0, max = 0.0;
+  for (int i = 0; i < a.particle_count(); ++i) {
+    const double d = (a.get(i) - b.get(i)).norm();
+    sum += d * d;
+    max = std::max(max, d);
+  }
+  *max_out = max;
+  return std::sqrt(sum / a.particle_count());
+}
+
+class XpbdDrape : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(XpbdDrape, RestsWithinOneAndAHalfCentimetresOfTheVerletDrape) {
+  Sim verlet(shipped_scene(GetParam())), xpbd(as_xpbd(shipped_scene(GetParam())));
+  verlet.seconds(4.0);
+  xpbd.seconds(4.0);
+  double max = 0.0;
+  const double rms = rms_distance(verlet.state, xpbd.state, &max);
+  EXPECT_LT(rms, 0.015);
+  EXPECT_LT(max, 0.04);
+  // the tethers hold it about as the verlet solver's Provot does (1.12 - 1.13)
+  EXPECT_LE(max_stretch(xpbd.model, xpbd.state), 1.12);
+}
+
+INSTANTIATE_TEST_SUITE_P(PinnedScenes, XpbdDrape, ::testing::Values("pinned2.json", "pinned4.json"));
+
+TEST(XpbdSolver, SphereDrapeMatchesTheVerletCentroidAndStaysOutside) {
+  Sim verlet(shipped_scene("sphere.json")), xpbd(as_xpbd(shipped_scene("sphere.json")));
+  verlet.seconds(4.0);
+  xpbd.seconds(4.0);
+  EXPECT_LT((centroid(verlet.state) - centroid(xpbd.state)).norm(), 0.01);
+  // friction moves a mass from its last position only part of the way to
+  // the surface (as in the verlet solver, scenes_end_to_end_test): within 2% of the thickness
+  const Sphere& sphere = xpbd.scene.colliders.spheres.at(0);
+  for (int i = 0; i < xpbd.model.particle_count; ++i)
+    EXPECT_GE((xpbd.state.get(i) - sphere.origin).norm(), sphere.radius - 0.02 * xpbd.model.thickness) << "mass " << i;
+}
+
+// The seed's own fold: no edge through a triangle in any frame of 2 s.
+TEST(XpbdSolver, SelfCollisionSceneNeverPassesThroughItself) {
+  Sim run(as_xpbd(shipped_scene("selfCollision.json")));
+  int worst = 0;
+  for (int frame = 0; frame < 180; ++frame) {
+    run.frames(1);
+    worst = std::max(worst, count_edges_through_triangles(run.model, run.state));
+  }
+  EXPECT_EQ(worst, 0);
+  EXPECT_LE(max_stretch(run.model, run.state), 1.12);
+  // it did fold: the cloth lies low, in layers closer than its height
+  EXPECT_LT(centroid(run.state).y(), 0.2);
+}
+
+// A thin cloth (2 thickness a fifth of the spacing) holds too: the rule takes 0.9 spacing.
+TEST(XpbdSolver, AThinClothFoldsWithoutPassingThroughItself) {
+  Scene s = as_xpbd(shipped_scene("selfCollision.json"));
+  s.cloth.num_width_points = s.cloth.num_height_points = 30;
+  s.cloth.thickness = 0.1 / 29;
+  Sim run(s);
+  int worst = 0;
+  for (int frame = 0; frame < 180; ++frame) {
+    run.frames(1);
+    worst = std::max(worst, count_edges_through_triangles(run.model, run.state));
+  }
+  EXPECT_EQ(worst, 0);
+}
+
+TEST(XpbdSolver, ANeighbourListIsBuiltOncePerFrameAtRest) {
+  Sim run(as_xpbd(shipped_scene("pinned2.json")));
+  run.seconds(4.0);
+  const std::uint64_t before = run.ws.xpbd.builds;
+  run.frames(10);
+  EXPECT_EQ(run.ws.xpbd.builds - before, 10u);
+}
+
+// Every shipped scene steps under xpbd: finite, outside its static spheres
+// and planes, springs within 1.15 (a sphere caught mid-fall at 1 s: 1.14).
+class XpbdShippedScene : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(XpbdShippedScene, StepsForASecondFiniteAndOutsideItsSpheres) {
+  Sim run(as_xpbd(shipped_scene(GetParam())));
+  run.seconds(1.0);
+  EXPECT_TRUE(all_finite(run.state));
+  EXPECT_LE(max_stretch(run.model, run.state), 1.15);
+  for (const Sphere& sphere : run.scene.colliders.spheres) {
+    if (sphere.motion.moves()) continue;
+    for (int i = 0; i < run.model.particle_count; ++i)
+      EXPECT_GE((run.state.get(i) - sphere.origin).norm(), sphere.radius - 0.02 * run.model.thickness);
+  }
+  for (const Plane& plane : run.scene.colliders.planes) {
+    if (plane.motion.moves()) continue;
+    for (int i = 0; i < run.model.particle_count; ++i)
+      EXPECT_GE((run.state.get(i) - plane.point).dot(plane.normal), -1e-12);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(All, XpbdShippedScene,
+                         ::testing::Values("pinned2.json", "pinned4.json", "plane.json", "sphere.json",
+                                           "selfCollision.json", "box.json", "capsule.json", "mesh.json",
+                                           "movingSphere.json", "spinningBox.json", "tear.json", "wind.json",
+                                           "together.json", "twoSpheres.json", "tiltedPlane.json"));
+
+TEST(XpbdSolver, SameBitsEachRun) {
+  Sim a(as_xpbd(shipped_scene("selfCollision.json"))), b(as_xpbd(shipped_scene("selfCollision.json")));
+  a.frames(60);
+  b.frames(60);
+  EXPECT_EQ(state_hash(a.state), state_hash(b.state));
+}
+
+// pinned2.json's text with `keys` added at the top level
+Scene pinned2_with(const std::string& keys, const std::string& source = "inline.json") {
+  std::ifstream in(test::scene_dir() / "pinned2.json");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parse_scene("{" + keys + "," + text.substr(text.find('{') + 1), source);
+}
+
+TEST(XpbdScene, SolverKeyPicksTheSolverAndItsDefaultSteps) {
+  const Scene s = pinned2_with(R"("solver": "xpbd")");
+  EXPECT_EQ(s.params.solver, Solver::xpbd);
+  EXPECT_EQ(s.params.simulation_steps, xpbd_default_substeps);
+  EXPECT_EQ(s.params.damping_steps, 30);
+  const Scene t = pinned2_with(R"("solver": "xpbd", "simulation_steps": 7)");
+  EXPECT_EQ(t.params.simulation_steps, 7);
+  EXPECT_EQ(t.params.damping_steps, 7);
+  Scene u = pinned2_with(R"("self_friction": 0.5)");
+  EXPECT_EQ(u.params.self_friction, 0.5);
+  EXPECT_EQ(u.params.solver, Solver::verlet);
+  EXPECT_EQ(u.params.simulation_steps, 30);
+  use_solver(u, Solver::xpbd);
+  EXPECT_EQ(u.params.simulation_steps, xpbd_default_substeps);
+}
+
+TEST(XpbdScene, AnUnknownSolverNamesTheFileAndKey) {
+  try {
+    pinned2_with(R"("solver": "implicit")", "bad.json");
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(std::string(e.what()), "bad.json: solver: expected \"verlet\" or \"xpbd\", got string \"implicit\"");
+  }
+  EXPECT_THROW(pinned2_with(R"("solver": 1)"), SceneError);
+  EXPECT_THROW(pinned2_with(R"("self_friction": 2)"), SceneError);
+}
+
+}  // namespace
+}  // namespace clothsim
