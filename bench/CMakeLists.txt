@@ -24,3 +24,9 @@ find_package(Threads REQUIRED)
 add_executable(clothsim-machine-probe machine_probe.cpp)
 target_link_libraries(clothsim-machine-probe PRIVATE clothsim_options CLI11::CLI11 Threads::Threads)
 set_target_properties(clothsim-machine-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The scaled fold frame by frame: edges through triangles, stretch, speed.
+add_executable(clothsim-fold-probe fold_probe.cpp bench_scenes.cpp)
+target_link_libraries(clothsim-fold-probe PRIVATE clothsim_core clothsim_options CLI11::CLI11)
+target_compile_definitions(clothsim-fold-probe PRIVATE CLOTHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+set_target_properties(clothsim-fold-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

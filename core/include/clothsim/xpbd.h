@@ -5,6 +5,7 @@
 // as compliant distance constraints (XPBD, MIG 2016) with the 10% stretch
 // limit as a hard one, self-contacts from a neighbour list, then the
 // colliders and tearing.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -52,6 +53,7 @@ struct XpbdWorkspace {
   std::vector<Cell> mass_cell;
   std::vector<std::uint32_t> cell_start, cell_entries;
   std::vector<std::uint64_t> entry_cell;
+  std::vector<std::array<double, 3>> entry_position;
   std::vector<std::uint64_t> pair_key;  // (i << 32 | j), sorted
   // tethers (long-range attachments): for mass i, tether_pin[k] and
   // tether_length[k] for k in [tether_start[i], tether_start[i + 1]);

@@ -86,6 +86,7 @@ void build_neighbours(const ClothModel& model, const ClothState& state, const Xp
   ws.cell_entries.resize(n);
   ws.entry_cell.resize(n);
   ws.mass_cell.resize(n);
+  ws.entry_position.resize(n);
   const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
   // counting sort of the masses by bucket: counts, their running sums (each
   // bucket's end), then each mass placed just below its bucket's end, which
@@ -99,14 +100,18 @@ void build_neighbours(const ClothModel& model, const ClothState& state, const Xp
     const std::uint32_t slot = --ws.cell_start[bucket_of(ws.mass_cell[i], mask)];
     ws.cell_entries[slot] = i;
     ws.entry_cell[slot] = pack(ws.mass_cell[i]);
+    ws.entry_position[slot] = {x[i], y[i], z[i]};
   }
   // each mass against its own cell's later masses and every mass of the 13
   // cells of the forward half of its 3 x 3 x 3 block: each pair once
   ws.pair_key.clear();
   const int width = model.num_width_points;
   const double reach2 = reach * reach;
-  for (int i = 0; i < n; ++i) {
+  // in bucket order: neighbouring masses look up the same buckets one after another
+  for (int entry = 0; entry < n; ++entry) {
+    const int i = static_cast<int>(ws.cell_entries[entry]);
     const Cell c = ws.mass_cell[i];
+    const double xi = x[i], yi = y[i], zi = z[i];
     for (int k = 0; k < 14; ++k) {
       // cell 13 of the block is its centre; 14 .. 26 the forward half
       const int m = 13 + k;
@@ -115,10 +120,12 @@ void build_neighbours(const ClothModel& model, const ClothState& state, const Xp
       const std::uint64_t key = pack(nc);
       const std::uint32_t b = bucket_of(nc, mask);
       for (std::uint32_t e = ws.cell_start[b]; e < ws.cell_start[b + 1]; ++e) {
+        // the entry's own copy of the position: a bucket's masses read in a row
+        const auto& q = ws.entry_position[e];
+        const double dx = xi - q[0], dy = yi - q[1], dz = zi - q[2];
+        if (dx * dx + dy * dy + dz * dz >= reach2 || ws.entry_cell[e] != key) continue;
         const int j = static_cast<int>(ws.cell_entries[e]);
-        if ((k == 0 && j <= i) || ws.entry_cell[e] != key) continue;
-        const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
-        if (dx * dx + dy * dy + dz * dz >= reach2) continue;
+        if (k == 0 && j <= i) continue;
         const int lo = std::min(i, j), hi = std::max(i, j);
         // grid neighbours (one row or column apart) are held by their springs
         if (std::abs(lo % width - hi % width) <= 1 && hi / width - lo / width <= 1) continue;
