@@ -34,10 +34,10 @@ nlohmann::json measure(const Row& row, int threads, int repeats, double chunk_se
   const ClothModel model = build_cloth_model(row.scene.cloth);
   ClothState state = model.initial_state();
   StepWorkspace ws(model);
-  ws.threads = threads;
+  const StepOptions options{.threads = threads};
   const SimParams& p = row.scene.params;
   const int steps_per_second = p.frames_per_sec * p.simulation_steps;
-  simulate_steps(model, row.scene.colliders, p, state, ws, steps_per_second / 4);
+  simulate_steps(model, row.scene.colliders, p, state, ws, steps_per_second / 4, options);
   ws.profile.reset();
   std::vector<double> rates;
   for (int r = 0; r < repeats; ++r) {
@@ -45,7 +45,7 @@ nlohmann::json measure(const Row& row, int threads, int repeats, double chunk_se
     const auto start = std::chrono::steady_clock::now();
     double elapsed = 0;
     while (elapsed < chunk_seconds) {
-      simulate_steps(model, row.scene.colliders, p, state, ws, p.simulation_steps);
+      simulate_steps(model, row.scene.colliders, p, state, ws, p.simulation_steps, options);
       steps += p.simulation_steps;
       elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }

@@ -56,15 +56,15 @@ void probe(const std::string& seed, int size, double load, int threads, int step
               100.0 * estimate_stability(model, p).load());
   ClothState state = model.initial_state();
   StepWorkspace ws(model);
-  ws.threads = threads;
-  simulate_steps(model, scene.colliders, p, state, ws, p.frames_per_sec * p.simulation_steps / 4);
+  simulate_steps(model, scene.colliders, p, state, ws, p.frames_per_sec * p.simulation_steps / 4,
+                 {.threads = threads});
 
   StepProfile least;
   least.forces = least.integrate = least.self_collision = least.colliders = least.provot = 1e30;
   double least_total = 1e30;
   for (int k = 0; k < steps; ++k) {
     ws.profile.reset();
-    simulate_steps(model, scene.colliders, p, state, ws, 1);
+    simulate_steps(model, scene.colliders, p, state, ws, 1, {.threads = threads});
     const StepProfile& s = ws.profile;
     least.forces = std::min(least.forces, s.forces + s.integrate);
     least.self_collision = std::min(least.self_collision, s.self_collision);
@@ -106,8 +106,7 @@ void probe_frozen(const std::string& seed, int size, double load, int at, int re
   const SimParams& p = scene.params;
   ClothState state = model.initial_state();
   StepWorkspace ws(model);
-  ws.threads = 1;
-  simulate_steps(model, scene.colliders, p, state, ws, at);
+  simulate_steps(model, scene.colliders, p, state, ws, at, {.threads = 1});
   ClothState copy = state;
   double least_stage = 1e30, least_hash = 1e30;
   for (int r = 0; r < reps; ++r) {

@@ -12,6 +12,8 @@ namespace {
 
 using namespace clothsim;
 
+const StepOptions one_thread{.threads = 1};
+
 struct Fixture {
   explicit Fixture(int n)
       : scene(n == 50 ? bench::seed_scene("selfCollision")
@@ -19,10 +21,9 @@ struct Fixture {
         model(build_cloth_model(scene.cloth)),
         state(model.initial_state()),
         ws(model) {
-    ws.threads = 1;
-    simulate_steps(model, scene.colliders, scene.params, state, ws, 675);
+    simulate_steps(model, scene.colliders, scene.params, state, ws, 675, one_thread);
     next = state;
-    simulate_steps(model, scene.colliders, scene.params, next, ws, 1);
+    simulate_steps(model, scene.colliders, scene.params, next, ws, 1, one_thread);
   }
   Scene scene;
   ClothModel model;
@@ -101,7 +102,7 @@ void BM_Provot(benchmark::State& st) {
 
 void BM_WholeStep(benchmark::State& st) {
   Fixture& f = fixture(static_cast<int>(st.range(0)));
-  for (auto _ : st) step(f.model, f.scene.colliders, f.scene.params, f.state, f.ws);
+  for (auto _ : st) step(f.model, f.scene.colliders, f.scene.params, f.state, f.ws, one_thread);
   st.SetItemsProcessed(st.iterations() * f.model.particle_count);
 }
 

@@ -77,7 +77,7 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
   if (!warning.empty()) progress_out << "clothsim: warning: " << o.scene_path.string() << ": " << warning << "\n";
   ClothState state = model.initial_state();
   StepWorkspace ws(model);
-  ws.threads = o.threads;
+  const StepOptions options{.threads = o.threads};
   std::optional<ObjSequence> exporter;
   if (!o.export_dir.empty()) exporter.emplace(o.export_dir, o.export_every, o.force, model, state);
 
@@ -87,7 +87,8 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
   const auto start = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   while (frame < total_frames) {
-    for (int s = 0; s < scene.params.simulation_steps; ++s) step(model, scene.colliders, scene.params, state, ws);
+    for (int s = 0; s < scene.params.simulation_steps; ++s)
+      step(model, scene.colliders, scene.params, state, ws, options);
     ++frame;
     instability = check_stability(model, state);
     if (instability.unstable) break;  // nothing non-finite reaches an export

@@ -17,7 +17,7 @@ struct HeadlessOptions {
   long export_every = 1;                 // frames between exports
   std::filesystem::path summary_path;    // empty: printed only
   bool force = false;                    // write into a non-empty export directory
-  int threads = 0;                       // 0: the stepper's choice (StepWorkspace::threads)
+  int threads = 0;                       // 0: the stepper's choice (StepOptions::threads)
   bool progress_bar = false;             // redraw a bar (a terminal) or print a line every few seconds
 };
 

@@ -5,6 +5,9 @@ add_library(clothsim_core
   src/sim_params.cpp
   src/spatial_hash.cpp
   src/step.cpp
+  src/step_workspace.cpp
+  src/verlet_kernels.cpp
+  src/stage_team.cpp
   src/provot.cpp
   src/fused_forces.cpp
   src/point_self_collision.cpp

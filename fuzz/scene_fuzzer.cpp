@@ -80,10 +80,9 @@ void exercise(const clothsim::Scene& s) {
   clothsim::ClothState state = model.initial_state();
   require(clothsim::all_finite(state), "initial state finite");
   clothsim::StepWorkspace ws(model);
-  ws.threads = 1;
   clothsim::SimParams params = s.params;
   for (int k = 0; k < 3; ++k) {
-    clothsim::step(model, s.colliders, params, state, ws);
+    clothsim::step(model, s.colliders, params, state, ws, {.threads = 1});
     if (clothsim::check_stability(model, state).unstable) break;
   }
   (void)clothsim::max_stretch(model, state);

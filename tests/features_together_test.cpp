@@ -60,8 +60,8 @@ TEST(FeaturesTogether, TheWindMovesTheTornClothDownwind) {
 
 TEST(FeaturesTogether, OneAndTwoThreadsAgreeBitForBit) {
   test::Run one(test::shipped_scene("together.json")), two(test::shipped_scene("together.json"));
-  one.ws.threads = 1;
-  two.ws.threads = 2;
+  one.options.threads = 1;
+  two.options.threads = 2;
   one.seconds(0.5);
   two.seconds(0.5);
   EXPECT_EQ(state_hash(one.state), state_hash(two.state));

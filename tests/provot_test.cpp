@@ -75,15 +75,13 @@ OneAndTwoThreads step_on_one_and_two_threads(const ClothModel& model, const Clot
   const Colliders none;
   ClothState one = start, two = start;
   StepWorkspace ws_one(model), ws_two(model);
-  ws_one.threads = 1;
-  ws_two.threads = 2;
   for (int k = 0; k < 3; ++k) {
-    step(model, none, params, one, ws_one);
-    step(model, none, params, two, ws_two);
-    EXPECT_EQ(ws_two.provot_corrections, ws_one.provot_corrections);
-    check(k, ws_two.provot_corrections);
+    step(model, none, params, one, ws_one, {.threads = 1});
+    step(model, none, params, two, ws_two, {.threads = 2});
+    EXPECT_EQ(ws_two.carried.provot_corrections, ws_one.carried.provot_corrections);
+    check(k, ws_two.carried.provot_corrections);
   }
-  return {one == two, ws_one.provot_corrections};
+  return {one == two, ws_one.carried.provot_corrections};
 }
 
 TEST(Provot, TwoThreadsGiveTheOneThreadBitsOnAStretchedCloth) {

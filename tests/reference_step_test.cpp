@@ -27,9 +27,9 @@ struct BothSteps {
         fast(model.initial_state()),
         ref(test::reference_initial_state(model)),
         ws(model) {
-    ws.threads = 2;  // the threaded path (one thread gives the same bits: step_test)
     for (int k = 0; k < steps; ++k) {
-      step(model, scene.colliders, scene.params, fast, ws);
+      step(model, scene.colliders, scene.params, fast, ws,
+           {.threads = 2});  // one thread: the same bits (step_test)
       test::reference_step(model, scene.colliders, scene.params, ref);
     }
   }

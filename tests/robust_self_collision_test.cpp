@@ -97,17 +97,19 @@ TEST(RobustSelfCollision, SameStateOnOneThreadAndOnTwo) {
   Scene scene = test::shipped_scene("selfCollision.json");
   scene.params.self_collision = SelfCollisionMode::robust;
   test::Run one(scene), two(scene);
-  one.ws.threads = 1;
+  one.options.threads = 1;
   one.frames(30);
   two.state = one.state;
-  two.ws.threads = 2;
+  two.options.threads = 2;
   Scene point_scene = scene;
   point_scene.params.self_collision = SelfCollisionMode::point;
   test::Run point(point_scene);
   point.state = one.state;
   for (int f = 0; f < 3; ++f) {
-    simulate_steps(one.model, one.scene.colliders, one.scene.params, one.state, one.ws, scene.params.simulation_steps);
-    simulate_steps(two.model, two.scene.colliders, two.scene.params, two.state, two.ws, scene.params.simulation_steps);
+    simulate_steps(one.model, one.scene.colliders, one.scene.params, one.state, one.ws,
+                   scene.params.simulation_steps, one.options);
+    simulate_steps(two.model, two.scene.colliders, two.scene.params, two.state, two.ws,
+                   scene.params.simulation_steps, two.options);
   }
   point.frames(3);
   EXPECT_EQ(state_hash(one.state), state_hash(two.state));

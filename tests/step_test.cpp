@@ -112,8 +112,7 @@ TEST(Step, SameInputsGiveTheSameStateOnOneOrTwoThreads) {
   for (int threads : {1, 2}) {
     ClothState s = model.initial_state();
     StepWorkspace ws(model);
-    ws.threads = threads;
-    for (int i = 0; i < 1500; ++i) step(model, c, params, s, ws);
+    for (int i = 0; i < 1500; ++i) step(model, c, params, s, ws, {.threads = threads});
     hashes[threads - 1] = state_hash(s);
   }
   EXPECT_EQ(hashes[0], hashes[1]);

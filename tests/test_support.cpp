@@ -17,7 +17,8 @@ Run::Run(Scene s)
 
 void Run::frames(int count) {
   for (int f = 0; f < count; ++f)
-    for (int k = 0; k < scene.params.simulation_steps; ++k) step(model, scene.colliders, scene.params, state, ws);
+    for (int k = 0; k < scene.params.simulation_steps; ++k)
+      step(model, scene.colliders, scene.params, state, ws, options);
 }
 
 void Run::seconds(double simulated) {

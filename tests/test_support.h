@@ -21,6 +21,7 @@ struct Run {
   ClothModel model;
   ClothState state;
   StepWorkspace ws;
+  StepOptions options;
   void frames(int count);          // simulation_steps steps each
   void seconds(double simulated);  // whole frames covering that time
 };

@@ -148,10 +148,10 @@ Scene hanging(int side, const std::string& wind_json) {
 ClothState run(const Scene& scene, double seconds, int threads, const ClothModel& model) {
   ClothState state = model.initial_state();
   StepWorkspace ws(model);
-  ws.threads = threads;
   const int frames = static_cast<int>(std::lround(seconds * scene.params.frames_per_sec));
   for (int f = 0; f < frames; ++f)
-    simulate_steps(model, scene.colliders, scene.params, state, ws, scene.params.simulation_steps);
+    simulate_steps(model, scene.colliders, scene.params, state, ws, scene.params.simulation_steps,
+                   {.threads = threads});
   return state;
 }
 

@@ -258,7 +258,7 @@ void self_collide_buckets(const ClothModel& model, const SimParams& params, Clot
   constexpr int small_bucket = 32;
   // a bucket is mostly the same masses from step to step, and so is whether
   // it has a contact: a small one that had one skips any_near(), which would only say so again
-  std::uint8_t* touched_last_step = ws.bucket_touched_last_step.data();
+  std::uint8_t* touched_last_step = ws.carried.bucket_touched_last_step.data();
   const std::array<double*, 3> position = {state.position[0].data(), state.position[1].data(),
                                            state.position[2].data()};
   for (int c = buckets.begin; c < buckets.end; ++c) {

@@ -1,251 +1,56 @@
-// The time step. Each stage is a kernel over a range of masses (or of hash
-// buckets) that reads like the assignment's loop; simulate_steps() runs the
-// kernels inside one OpenMP parallel region, each thread on its own range,
-// with a barrier wherever a stage reads what another thread wrote.
+// The verlet solver's step: its stages in the order they run
+// (simulate_steps(), at the end), each with how its work is shared between
+// the threads of a StageTeam (stage_team.h). The kernels they call are in
+// verlet_kernels.cpp, provot.cpp and point_self_collision.cpp.
 #include "clothsim/step.h"
-
-#include <omp.h>
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
-#include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <string>
-#include <type_traits>
 
-#include "clothsim/spin_barrier.h"
+#include "clothsim/stage_team.h"
 #include "clothsim/tearing.h"
-#include "clothsim/wind.h"
-#include "fused_forces.h"
 #include "point_self_collision.h"
 #include "provot.h"
-#include "step_formulas.h"
+#include "verlet_kernels.h"
 
 namespace clothsim {
 namespace {
 
+// Grids smaller than this run on one thread: the barriers cost more than they save.
+constexpr int parallel_threshold = 1024;
+// With the thread count left to the stepper (StepOptions::threads = 0), grids
+// smaller than this run on one thread: on the 2-core machine of
+// docs/performance.md two threads were slower at 50 x 50 and 100 x 100 (each
+// step's positions move between the cores' caches) and faster at 200 x 200.
+constexpr int auto_parallel_threshold = 20000;
 // Grids smaller than this sweep Provot's families along rows on one thread
 // too, when calm: the barriers between families cost more than the second
 // thread saves.
 constexpr int shared_rows_threshold = 10000;
 
-// Grids smaller than this run on one thread: the barriers cost more than they save.
-constexpr int parallel_threshold = 1024;
-// With the thread count left to the stepper (StepWorkspace::threads = 0), grids
-// smaller than this run on one thread: on the 2-core machine of
-// docs/performance.md two threads were slower at 50 x 50 and 100 x 100 (each
-// step's positions move between the cores' caches) and faster at 200 x 200.
-constexpr int auto_parallel_threshold = 20000;
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point& mark) {
-  const auto now = Clock::now();
-  const double s = std::chrono::duration<double>(now - mark).count();
-  mark = now;
-  return s;
+int team_size(const ClothModel& model, const StepOptions& options) {
+  const int n = model.particle_count;
+  if (n < parallel_threshold) return 1;
+  if (options.threads > 0) return options.threads;
+  return n >= auto_parallel_threshold ? default_thread_count() : 1;
 }
 
-std::ptrdiff_t max_family_offset(const ClothModel& model) {
-  std::ptrdiff_t m = 0;
-  for (const SpringFamily& f : model.spring_families) m = std::max(m, f.offset);
-  return m;
-}
+const Colliders no_colliders;  // for the one-stage entry points, which collide nothing
 
-// How far past a mass the slots reach whose springs end on it (b = a - offset).
-std::ptrdiff_t enabled_max_offset(const ClothModel& model, const SimParams& params) {
-  std::ptrdiff_t m = 0;
-  for (const SpringFamily& f : model.spring_families)
-    if (params.spring_type_enabled(static_cast<int>(f.type))) m = std::max(m, f.offset);
-  return m;
-}
-
-struct Range {
-  int begin, end;
+// What the team's threads share within one call, besides the step's context.
+struct TeamShared {
+  std::atomic<int> provot_corrected{0};  // this step's, summed over the threads sharing Provot
+  double forces_in_integrate = 0.0;      // thread 0's force time inside the interleaved Verlet
 };
 
-// Thread t's share of [0, n), cut at multiples of 8 doubles (one cache line).
-Range share(int n, int t, int threads) {
-  auto cut = [&](int k) { return k == threads ? n : std::min(n, (int)((long long)n * k / threads) & ~7); };
-  return {cut(t), cut(t + 1)};
-}
-
-// One family's forces over slots [begin, end), stored per slot (the force on end a).
-void family_forces(const double* __restrict x, const double* __restrict y, const double* __restrict z,
-                   std::ptrdiff_t off, const double* __restrict rest, const float* __restrict alive,
-                   double ks, double* __restrict fx, double* __restrict fy, double* __restrict fz, int begin,
-                   int end) {
-  for (int a = begin; a < end; ++a) {
-    const Force3T<double> f = spring_force(x, y, z, a, off, rest, alive, ks);
-    fx[a] = f.x;
-    fy[a] = f.y;
-    fz[a] = f.z;
-  }
-}
-
-void spring_forces(const ClothModel& model, const SimParams& params, const ClothState& state,
-                   StepWorkspace& ws, Range r) {
-  for (int f = 0; f < spring_family_count; ++f) {
-    const SpringFamily& fam = model.spring_families[f];
-    if (!params.spring_type_enabled(static_cast<int>(fam.type))) continue;
-    Coords& force = ws.family_force[f];
-    family_forces(state.position[0].data(), state.position[1].data(), state.position[2].data(), fam.offset,
-                  fam.rest_length.data(), state.spring_alive[f].data(), params.ks, force[0].data(), force[1].data(),
-                  force[2].data(), std::max(r.begin, static_cast<int>(fam.offset)), r.end);
-  }
-}
-
-// Aerodynamic force of each triangle in [begin, end) (wind.h), a third of it
-// stored per triangle: air velocity at the centroid at the step's start time,
-// triangle velocity the mean of its masses' (x - last) / dt.
-void wind_triangle_forces(const ClothModel& model, const SimParams& params, const ClothState& state,
-                          StepWorkspace& ws, Range tris) {
-  const double dt = params.dt();
-  for (int t = tris.begin; t < tris.end; ++t) {
-    const auto& tri = model.triangles[t];
-    const Vec3 p0 = state.get(tri[0]), p1 = state.get(tri[1]), p2 = state.get(tri[2]);
-    const Vec3 l0 = state.get_last(tri[0]), l1 = state.get_last(tri[1]), l2 = state.get_last(tri[2]);
-    const Vec3 centroid = (p0 + p1 + p2) / 3.0;
-    const Vec3 velocity = ((p0 - l0) + (p1 - l1) + (p2 - l2)) / (3.0 * dt);
-    const Vec3 air = wind_velocity(params.wind, centroid, state.time);
-    // a torn triangle is a hole: no cloth there for the air to push
-    const bool torn = params.tearing() && !triangle_intact(model, state, t);
-    const Vec3 third = torn ? Vec3::Zero() : Vec3(triangle_aerodynamic_force(params.wind, p0, p1, p2, air - velocity) / 3.0);
-    for (int axis = 0; axis < 3; ++axis) ws.triangle_wind_force[axis][t] = third[axis];
-  }
-}
-
-// Each mass in r sums the thirds of its triangles, in increasing triangle order.
-void gather_wind_forces(StepWorkspace& ws, Range r) {
-  const int* start = ws.vertex_triangle_start.data();
-  const int* around = ws.vertex_triangles.data();
-  for (int axis = 0; axis < 3; ++axis) {
-    const double* __restrict tri = ws.triangle_wind_force[axis].data();
-    double* __restrict out = ws.wind_force[axis].data();
-    for (int p = r.begin; p < r.end; ++p) {
-      double sum = 0.0;
-      for (int k = start[p]; k < start[p + 1]; ++k) sum += tri[around[k]];
-      out[p] = sum;
-    }
-  }
-}
-
-// force[q] += as_a[q], then -= as_b[q]: a family's springs seen from their end a and end b.
-// Its own function: inlined into verlet's family loop GCC vectorises it with gathers (3x slower).
-[[gnu::noinline]] void add_spring_ends(double* __restrict force, const double* __restrict as_a,
-                                       const double* __restrict as_b, int len) {
-  for (int q = 0; q < len; ++q) force[q] = (force[q] + as_a[q]) - as_b[q];
-}
-
-// verlet()'s sums and update in one pass for the usual case, all six
-// families on: each mass's force stays in a register instead of being stored
-// and reloaded once per family. The same operations in the same order, so
-// the same bits. Six named pointers, not an array: GCC turns an array of
-// pointers into gathers.
-template <bool with_wind>
-[[gnu::noinline]] void verlet_six_families(const double* const* fam_force, const std::ptrdiff_t* fam_offset,
-                                           double external, const double* __restrict wind,
-                                           const double* __restrict cur, double* __restrict next,
-                                           const double* __restrict free_weight, double keep, double dt2_over_m,
-                                           int begin, int end) {
-  const double *__restrict a0 = fam_force[0], *__restrict b0 = fam_force[0] + fam_offset[0];
-  const double *__restrict a1 = fam_force[1], *__restrict b1 = fam_force[1] + fam_offset[1];
-  const double *__restrict a2 = fam_force[2], *__restrict b2 = fam_force[2] + fam_offset[2];
-  const double *__restrict a3 = fam_force[3], *__restrict b3 = fam_force[3] + fam_offset[3];
-  const double *__restrict a4 = fam_force[4], *__restrict b4 = fam_force[4] + fam_offset[4];
-  const double *__restrict a5 = fam_force[5], *__restrict b5 = fam_force[5] + fam_offset[5];
-  for (int p = begin; p < end; ++p) {
-    double force = with_wind ? external + wind[p] : external;
-    force = (force + a0[p]) - b0[p];
-    force = (force + a1[p]) - b1[p];
-    force = (force + a2[p]) - b2[p];
-    force = (force + a3[p]) - b3[p];
-    force = (force + a4[p]) - b4[p];
-    force = (force + a5[p]) - b5[p];
-    const double w = free_weight[p];
-    next[p] = verlet_position(cur[p], next[p], w, keep, force, dt2_over_m);
-  }
-}
-
-// Damped Verlet over [begin, end), written into last_position (swapped after):
-// x(t+dt) = x(t) + (1 - d/100) (x(t) - x(t-dt)) + F/m dt^2; pinned masses stay.
-void verlet(const ClothModel& model, const SimParams& params, ClothState& state, StepWorkspace& ws, Range r) {
-  const double mass = model.point_mass(params);
-  const double dt = params.dt();
-  const double keep = 1.0 - params.damping / 100.0;
-  const double dt2_over_m = dt * dt / mass;
-  const double* __restrict free_weight = model.free_weight.data();
-  const double* fam_force[spring_family_count];
-  std::ptrdiff_t fam_offset[spring_family_count];
-  for (int axis = 0; axis < 3; ++axis) {
-    int families = 0;
-    for (int f = 0; f < spring_family_count; ++f) {
-      const SpringFamily& fam = model.spring_families[f];
-      if (!params.spring_type_enabled(static_cast<int>(fam.type))) continue;
-      fam_force[families] = ws.family_force[f][axis].data();
-      fam_offset[families++] = fam.offset;
-    }
-    const double external = mass * params.gravity[axis];  // N, F = m a
-    // wind adds its force only when on: with it off the sums are the same as without it
-    const double* __restrict wind = params.wind.enabled() ? ws.wind_force[axis].data() : nullptr;
-    const double* __restrict cur = state.position[axis].data();
-    double* __restrict next = state.last_position[axis].data();
-    if (families == spring_family_count) {
-      if (wind)
-        verlet_six_families<true>(fam_force, fam_offset, external, wind, cur, next, free_weight, keep, dt2_over_m,
-                                  r.begin, r.end);
-      else
-        verlet_six_families<false>(fam_force, fam_offset, external, wind, cur, next, free_weight, keep, dt2_over_m,
-                                   r.begin, r.end);
-      continue;
-    }
-    // In blocks that stay in L1, so each loop below is a plain vectorised sweep.
-    constexpr int block = 512;
-    for (int start = r.begin; start < r.end; start += block) {
-      const int len = std::min(block, r.end - start);
-      double force[block];
-      if (wind)
-        for (int q = 0; q < len; ++q) force[q] = external + wind[start + q];
-      else
-        for (int q = 0; q < len; ++q) force[q] = external;
-      // as end a of each family's spring at slot p, then end b of the one at p + offset:
-      // the order the flat spring list visits them, so sums round the same way
-      for (int k = 0; k < families; ++k)
-        add_spring_ends(force, fam_force[k] + start, fam_force[k] + start + fam_offset[k], len);
-      for (int q = 0; q < len; ++q) {
-        const int p = start + q;
-        const double w = free_weight[p];
-        next[p] = verlet_position(cur[p], next[p], w, keep, force[q], dt2_over_m);
-      }
-    }
-  }
-}
-
-// Spring forces and Verlet over the thread's masses r in blocks: a block's
-// masses gather the forces of slots up to `lead` past them, so each block
-// first computes the slots it lacks, and the forces it sums are still in
-// cache. Slots [r.begin, computed_end) are done already, and those past r.end
-// belong to the next thread (done before the barrier this follows). Returns
-// the seconds spent on forces when `timed`.
-double forces_then_verlet(const ClothModel& model, const SimParams& params, ClothState& state, StepWorkspace& ws,
-                          Range r, int computed_end, int lead, bool timed) {
-  constexpr int block = 256;  // masses: their forces, 6 families x 3 axes, fit in L1
-  double force_seconds = 0.0;
-  for (int start = r.begin; start < r.end; start += block) {
-    const int stop = std::min(start + block, r.end);
-    const int needed_end = std::min(stop + lead, r.end);
-    if (needed_end > computed_end) {
-      Clock::time_point mark = timed ? Clock::now() : Clock::time_point{};
-      spring_forces(model, params, state, ws, {computed_end, needed_end});
-      if (timed) force_seconds += seconds_since(mark);
-      computed_end = needed_end;
-    }
-    verlet(model, params, state, ws, {start, stop});
-  }
-  return force_seconds;
-}
+// One thread's part of every stage, fixed for the call.
+struct ThreadPlan {
+  Range masses, triangles;
+  int lead;    // how far past a mass the slots reach whose springs end on it
+  bool fused;  // forces and Verlet in one pass
+};
 
 // Whether forces_and_verlet_fused() may run: all six families on, and the
 // first and last `lead` masses (whose springs leave the cloth) each inside one
@@ -254,164 +59,158 @@ bool fusable(const ClothModel& model, const SimParams& params, int lead, int tea
   for (const SpringFamily& fam : model.spring_families)
     if (!params.spring_type_enabled(static_cast<int>(fam.type))) return false;
   const int n = model.particle_count;
-  return n >= 3 * lead && share(n, 0, team).end >= lead && share(n, team - 1, team).begin <= n - lead;
+  return n >= 3 * lead && share_of(n, 0, team).end >= lead && share_of(n, team - 1, team).begin <= n - lead;
 }
 
-// Spring forces and Verlet over the thread's masses r: the masses within
-// `lead` of either end of the cloth through the stored forces (their springs
-// leave the cloth), the rest with forces_verlet_carried() in whole vectors
-// (fused_forces.h) and forces_verlet_twice() for the few it leaves. Needs no
-// other thread's work, so no barrier.
-void forces_and_verlet_fused(const ClothModel& model, const SimParams& params, ClothState& state, StepWorkspace& ws,
-                             Range r, int lead) {
-  const int n = model.particle_count;
-  const Range head = {r.begin, std::min(r.end, lead)}, tail = {std::max(r.begin, n - lead), r.end};
-  for (const Range& edge : {head, tail}) {
-    if (edge.begin >= edge.end) continue;
-    spring_forces(model, params, state, ws, {edge.begin, std::min(edge.end + lead, n)});
-    verlet(model, params, state, ws, edge);
-  }
-  const int begin = std::max(r.begin, lead), end = std::min(r.end, n - lead);
-  if (begin >= end) return;
-  const double mass = model.point_mass(params), dt = params.dt();
-  FusedInputs in{};
-  in.x = state.position[0].data(), in.y = state.position[1].data(), in.z = state.position[2].data();
-  in.next_x = state.last_position[0].data(), in.next_y = state.last_position[1].data(),
-  in.next_z = state.last_position[2].data();
-  const bool wind = params.wind.enabled();
-  if (wind) in.wind_x = ws.wind_force[0].data(), in.wind_y = ws.wind_force[1].data(), in.wind_z = ws.wind_force[2].data();
-  in.free_weight = model.free_weight.data();
-  for (int f = 0; f < spring_family_count; ++f) {
-    in.rest[f] = model.spring_families[f].rest_length.data();
-    in.alive[f] = state.spring_alive[f].data();
-    in.offset[f] = model.spring_families[f].offset;
-  }
-  in.ks = params.ks;
-  in.keep = 1.0 - params.damping / 100.0;
-  in.dt2_over_m = dt * dt / mass;
-  for (int axis = 0; axis < 3; ++axis) in.external[axis] = mass * params.gravity[axis];
-  // whole vectors, whose row springs one vector ahead still lie inside the cloth
-  const int carried_end =
-      carries_row_springs(model) ? begin + std::max(0, std::min(end, n - lead - lane_count) - begin) / lane_count * lane_count
-                                 : begin;
-  if (carried_end > begin) forces_verlet_carried(in, begin, carried_end);
-  forces_verlet_twice(in, carried_end, end);
+ThreadPlan plan_for(const StepContext& c, const StageTeam& team) {
+  const int lead = enabled_max_offset(c.model, c.params);
+  return {team.share(c.model.particle_count), team.share(static_cast<int>(c.model.triangles.size())), lead,
+          fusable(c.model, c.params, lead, team.size())};
 }
 
-void swap_positions(ClothState& state) {
-  for (int axis = 0; axis < 3; ++axis) std::swap(state.position[axis], state.last_position[axis]);
+// The wind (skipped entirely when still): each triangle's force, then each
+// mass sums its triangles'. Booked with the forces.
+void wind_stage(const StepContext& c, StageTeam& team, const ThreadPlan& plan) {
+  if (!c.params.wind.enabled()) return;
+  wind_triangle_forces(c, plan.triangles);
+  team.wait();  // a mass's triangles are any thread's
+  gather_wind_forces(c, plan.masses);
 }
 
-// A static plane or sphere first picks, 64 masses at a time in a vectorised
-// pass, the masses it may touch; only those go through its response. The pick
-// is conservative (a margin far above rounding), and the response returns a
-// mass it does not touch unchanged, so the result is the same bit for bit.
-struct MayTouchPlane {
-  const Plane& plane;
-  bool operator()(double x, double y, double z, double lx, double ly, double lz) const {
-    const Vec3& q = plane.point;
-    const Vec3& n = plane.normal;
-    const double dx = x - q.x(), dy = y - q.y(), dz = z - q.z();
-    const double ex = lx - q.x(), ey = ly - q.y(), ez = lz - q.z();
-    const double now = dx * n.x() + dy * n.y() + dz * n.z(), before = ex * n.x() + ey * n.y() + ez * n.z();
-    const double tol_now = 1e-12 * (std::abs(dx) + std::abs(dy) + std::abs(dz));
-    const double tol_before = 1e-12 * (std::abs(ex) + std::abs(ey) + std::abs(ez));
-    // surely on one side both times: the response leaves it alone (NaN falls through to it)
-    const bool same_side = ((now > tol_now) & (before > tol_before)) | ((now < -tol_now) & (before < -tol_before));
-    return !same_side;
+// Spring forces, gravity and damped Verlet (the new position into
+// last_position, swapped once all are done). All six families on: one pass,
+// booked as forces (integrate stays 0). Otherwise interleaved in blocks, after
+// the slots that the thread before this one gathers.
+void forces_and_verlet_stage(const StepContext& c, StageTeam& team, const ThreadPlan& plan,
+                             TeamShared& shared) {
+  StepProfile& prof = c.ws.profile;
+  if (plan.fused) {
+    forces_and_verlet_fused(c, plan.masses, plan.lead);
+    team.end_stage(prof.forces, [&] { swap_positions(c.state); });
+    return;
   }
-};
-
-struct MayTouchSphere {
-  const Sphere& sphere;
-  bool operator()(double x, double y, double z, double, double, double) const {
-    const double dx = x - sphere.origin.x(), dy = y - sphere.origin.y(), dz = z - sphere.origin.z();
-    return !(dx * dx + dy * dy + dz * dz > sphere.radius * sphere.radius * (1.0 + 1e-12));
-  }
-};
-
-template <class Shape, class MayTouch>
-void collide_static_range(const ClothModel& model, const Shape& shape, MayTouch may_touch, ClothState& state,
-                          Range r) {
-  constexpr int chunk = 64;
-  const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
-  const double *lx = state.last_position[0].data(), *ly = state.last_position[1].data(),
-               *lz = state.last_position[2].data();
-  for (int start = r.begin; start < r.end; start += chunk) {
-    const int len = std::min(chunk, r.end - start);
-    std::uint8_t touch[chunk];
-    for (int q = 0; q < len; ++q) {
-      const int i = start + q;
-      touch[q] = may_touch(x[i], y[i], z[i], lx[i], ly[i], lz[i]) & !model.pinned[i];
-    }
-    for (int q = 0; q < len; ++q)
-      if (touch[q]) state.set(start + q, collide_shape(shape, state.get(start + q), state.get_last(start + q)));
-  }
-}
-
-// Each collider sweeps the range in turn (masses are independent, so this is
-// collide_all per mass with the loops swapped): the shape is made ready for
-// the step [t0, t1] once per sweep (its pose, when it moves), and a sweep is
-// one shape's loop.
-void collide_range(const ClothModel& model, const Colliders& colliders, ClothState& state, double t0,
-                   double t1, Range r) {
-  for_each_collider(colliders, [&](const auto& shape) {
-    using Shape = std::decay_t<decltype(shape)>;
-    if constexpr (std::is_same_v<Shape, Plane>) {
-      if (!shape.motion.moves()) return collide_static_range(model, shape, MayTouchPlane{shape}, state, r);
-    } else if constexpr (std::is_same_v<Shape, Sphere>) {
-      if (!shape.motion.moves()) return collide_static_range(model, shape, MayTouchSphere{shape}, state, r);
-    }
-    const ShapeInStep ready(shape, t0, t1);
-    for (int i = r.begin; i < r.end; ++i) {
-      if (model.pinned[i]) continue;
-      state.set(i, ready.collide(state.get(i), state.get_last(i)));
-    }
+  const Range mine = plan.masses;
+  const int lead_end = std::min(mine.begin + plan.lead, mine.end);
+  spring_forces(c, {mine.begin, lead_end});
+  team.end_stage(prof.forces);
+  const bool timed = team.thread() == 0;  // one thread's split between forces and Verlet stands for all
+  const double force_time = forces_then_verlet(c, mine, lead_end, plan.lead, timed);
+  if (timed) shared.forces_in_integrate = force_time;
+  team.end_stage(prof.integrate, [&] {
+    swap_positions(c.state);
+    prof.forces += shared.forces_in_integrate;
+    prof.integrate -= shared.forces_in_integrate;
   });
+}
+
+// Masses of the cloth kept apart. The hash's counting sort runs by parts, a
+// part per thread (up to the hash's parts), each listing its own masses and
+// taking the buckets whose first mass is its own; then the crowded buckets
+// are shared out by their pairs. The robust mode's contacts chain
+// (Gauss-Seidel), so it runs on one thread.
+void self_collision_stage(const StepContext& c, StageTeam& team) {
+  const SimParams& params = c.params;
+  if (params.self_collision == SelfCollisionMode::off) return;
+  SpatialHash& hash = c.ws.hash;
+  const Coords& position = c.state.position;
+  const int t = team.thread(), parts = std::min(team.size(), hash.max_parts());
+  const bool sorts = t < parts;
+  if (sorts) hash.count(position, c.model.hash_box_size(), t, parts);
+  team.wait();
+  if (sorts) hash.measure(position, t, parts);
+  team.wait();
+  if (sorts) hash.place(t, parts);
+  team.wait();
+  if (sorts) hash.scatter(position, t, parts);
+  team.wait();
+  const SpatialHash::Runs runs = hash.crowded_share(t, team.size());
+  for (int k = 0; k < runs.count; ++k) self_collide_buckets(c.model, params, c.state, c.ws, runs.run[k]);
+  team.end_stage(c.ws.profile.self_collision, [&] {
+    if (params.self_collision == SelfCollisionMode::robust)
+      robust_self_collide(c.model, params, c.state, c.ws.robust);
+  });
+}
+
+// Masses pushed out of the colliders, at their poses over this step
+// (state.time is its start). Masses are independent: no barrier of its own,
+// the next stage's first one ends it.
+void colliders_stage(const StepContext& c, const ThreadPlan& plan) {
+  collide_range(c.model, c.colliders, c.state, c.state.time, c.state.time + c.params.dt(), plan.masses);
+}
+
+// Whether family f's Provot sweep is shared by the team, each thread its
+// share of the family's chains (provot_family_part: the sequential pass's
+// bits either way), rather than run by one thread between barriers. Where the
+// last step corrected more than 1 in 20 springs (the 400x400 seed scene
+// corrects 42%, the others 0.2-1.2%) every family is shared; otherwise only
+// those along rows on large cloths, whose chains lie in each thread's own
+// masses (sharing columns and diagonals there moved more data between the
+// cores than it saved).
+bool provot_shared(const StepContext& c, int team, int f) {
+  if (team == 1) return false;
+  const bool stormy = static_cast<std::size_t>(c.ws.carried.provot_corrections) * 20 > c.model.spring_count();
+  if (stormy && provot_splits(c.model)) return true;
+  return c.model.spring_families[f].dy == 0 && c.model.particle_count >= shared_rows_threshold;
+}
+
+// Springs past the tear limit break (docs/tearing.md, one thread), then no
+// spring longer than 1.1 rest length, family by family in order: a run of
+// unshared families on the last thread to arrive, then a shared one on all,
+// and so on. The last family ends the step.
+void tear_and_provot_stage(const StepContext& c, StageTeam& team, TeamShared& shared) {
+  StepProfile& prof = c.ws.profile;
+  bool shares[spring_family_count];
+  for (int f = 0; f < spring_family_count; ++f) shares[f] = provot_shared(c, team.size(), f);
+  auto end_step = [&] {
+    c.ws.carried.provot_corrections = shared.provot_corrected.exchange(0, std::memory_order_relaxed);
+    c.state.time += c.params.dt();
+    ++c.state.step_count;
+    ++prof.steps;
+    team.book(prof.provot);
+  };
+  // families [f, g) up to the next shared one, on the last thread to arrive
+  int f = 0, g = 0;
+  auto next_shared = [&] {
+    while (g < spring_family_count && !shares[g]) ++g;
+  };
+  auto sweep_unshared = [&] {
+    shared.provot_corrected.fetch_add(provot_sweep_families(c.model, c.state, f, g),
+                                      std::memory_order_relaxed);
+    if (g == spring_family_count) end_step();
+  };
+  next_shared();
+  team.serial([&] {
+    team.book(prof.colliders);  // the colliders stage ends here
+    if (c.params.tearing()) tear_springs(c.model, c.params, c.state);
+    sweep_unshared();
+  });
+  while (g < spring_family_count) {
+    shared.provot_corrected.fetch_add(provot_family_part(c.model, c.state, g, team.thread(), team.size()),
+                                      std::memory_order_relaxed);
+    f = ++g;
+    next_shared();
+    team.serial(sweep_unshared);
+  }
 }
 
 }  // namespace
 
-StepWorkspace::StepWorkspace(const ClothModel& model) : robust(model) {
-  // Padded by the largest offset so the Verlet gather can read slot
-  // p + offset without a bounds test: the padding stays zero.
-  const std::size_t padded = model.particle_count + max_family_offset(model);
-  for (Coords& force : family_force)
-    for (auto& axis : force) axis.assign(padded, 0.0);
-  for (auto& axis : push_sum) axis.assign(model.particle_count, 0.0);
-  push_count.assign(model.particle_count, 0);
-  bucket_touched_last_step.assign(model.particle_count, 0);
-  max_threads_ = std::max({omp_get_max_threads(), omp_get_num_procs(), 2});
-  // a part per thread, up to parts_limit
-  hash.reserve(model.particle_count, std::min(max_threads_, SpatialHash::parts_limit));
-  // wind: per-triangle thirds, per-mass sums, and the triangles around each mass
-  const int tris = static_cast<int>(model.triangles.size());
-  for (auto& axis : triangle_wind_force) axis.assign(tris, 0.0);
-  for (auto& axis : wind_force) axis.assign(model.particle_count, 0.0);
-  vertex_triangle_start.assign(model.particle_count + 1, 0);
-  for (const auto& tri : model.triangles)
-    for (int v : tri) ++vertex_triangle_start[v + 1];
-  for (int i = 0; i < model.particle_count; ++i) vertex_triangle_start[i + 1] += vertex_triangle_start[i];
-  vertex_triangles.assign(vertex_triangle_start.back(), 0);
-  std::vector<int> fill(vertex_triangle_start.begin(), vertex_triangle_start.end() - 1);
-  for (int t = 0; t < tris; ++t)
-    for (int v : model.triangles[t]) vertex_triangles[fill[v]++] = t;
-}
-
 void accumulate_spring_forces(const ClothModel& model, const SimParams& params, const ClothState& state,
                               StepWorkspace& ws) {
-  spring_forces(model, params, state, ws, {0, model.particle_count});
+  // the force kernels only read the state
+  spring_forces({model, no_colliders, params, const_cast<ClothState&>(state), ws}, {0, model.particle_count});
 }
 
 void accumulate_wind_forces(const ClothModel& model, const SimParams& params, const ClothState& state,
                             StepWorkspace& ws) {
   if (!params.wind.enabled()) return;
-  wind_triangle_forces(model, params, state, ws, {0, static_cast<int>(model.triangles.size())});
-  gather_wind_forces(ws, {0, model.particle_count});
+  const StepContext c{model, no_colliders, params, const_cast<ClothState&>(state), ws};
+  wind_triangle_forces(c, {0, static_cast<int>(model.triangles.size())});
+  gather_wind_forces(c, {0, model.particle_count});
 }
 
 void integrate_verlet(const ClothModel& model, const SimParams& params, ClothState& state, StepWorkspace& ws) {
-  verlet(model, params, state, ws, {0, model.particle_count});
+  verlet({model, no_colliders, params, state, ws}, {0, model.particle_count});
   swap_positions(state);
 }
 
@@ -453,139 +252,24 @@ Instability check_stability(const ClothModel& model, const ClothState& state) {
 }
 
 void simulate_steps(const ClothModel& model, const Colliders& colliders, const SimParams& params,
-                    ClothState& state, StepWorkspace& ws, int steps) {
-  const int n = model.particle_count;
-  const bool self_collision = params.self_collision != SelfCollisionMode::off;
-  const bool wind = params.wind.enabled();
-  const int triangle_count = static_cast<int>(model.triangles.size());
-  const Vec3 box = model.hash_box_size();
-  const int lead = static_cast<int>(enabled_max_offset(model, params));
-  StepProfile& prof = ws.profile;
-  const int wanted = ws.threads > 0 ? ws.threads : n >= auto_parallel_threshold ? omp_get_max_threads() : 1;
-  const int threads = n >= parallel_threshold ? std::min(wanted, ws.max_threads()) : 1;
-  SpinBarrier barrier;
-  // Stage times are booked by whichever thread arrives last at a barrier,
-  // while the others wait: the time since the previous booking.
-  Clock::time_point mark = Clock::now();
-  double interleaved_force_time = 0.0;  // thread 0's, booked as forces rather than integrate
-  std::atomic<int> provot_corrected{0};  // this step's, summed over the threads sharing Provot
-#pragma omp parallel num_threads(threads)
-  {
-#pragma omp single
-    barrier.reset(omp_get_num_threads());
-    const int t = omp_get_thread_num(), team = omp_get_num_threads();
-    const Range mine = share(n, t, team);
-    const Range my_triangles = share(triangle_count, t, team);
-    const bool fused = fusable(model, params, lead, team);
-    // Waits for every thread, then books the time since the last booking (plus `then`'s own time) to `slot`.
-    auto sync = [&](double& slot, auto&& then) {
-      barrier.wait([&] {
-        then();
-        slot += seconds_since(mark);
-      });
-    };
-    auto nothing = [] {};
+                    ClothState& state, StepWorkspace& ws, int steps, const StepOptions& options) {
+  const StepContext c{model, colliders, params, state, ws};
+  TeamShared shared;
+  StageTeam::run(team_size(model, options), [&](StageTeam& team) {
+    const ThreadPlan plan = plan_for(c, team);
     for (int s = 0; s < steps; ++s) {
-      // forces: wind (skipped entirely when off), external and springs
-      if (wind) {
-        wind_triangle_forces(model, params, state, ws, my_triangles);
-        barrier.wait();
-        gather_wind_forces(ws, mine);
-      }
-      // spring forces and damped Verlet (new position into last_position)
-      if (fused) {  // one pass, booked as forces (integrate stays 0)
-        forces_and_verlet_fused(model, params, state, ws, mine, lead);
-        sync(prof.forces, [&] { swap_positions(state); });
-      } else {  // interleaved; first the slots that the thread before this one gathers
-        const int lead_end = std::min(mine.begin + lead, mine.end);
-        spring_forces(model, params, state, ws, {mine.begin, lead_end});
-        sync(prof.forces, nothing);
-        const double force_time = forces_then_verlet(model, params, state, ws, mine, lead_end, lead, t == 0);
-        if (t == 0) interleaved_force_time = force_time;
-        sync(prof.integrate, [&] {
-          swap_positions(state);
-          prof.forces += interleaved_force_time;
-          prof.integrate -= interleaved_force_time;
-        });
-      }
-      // keep masses of the cloth apart
-      if (self_collision) {
-        // the counting sort by parts, a part per thread (up to the hash's
-        // parts): each lists its own masses and takes the buckets whose
-        // first mass is its own; then the buckets shared out by their pairs
-        const int parts = std::min(team, ws.hash.max_parts());
-        const bool sorts = t < parts;
-        // (one thread: nobody to meet)
-        auto meet = [&] {
-          if (team > 1) barrier.wait();
-        };
-        if (sorts) ws.hash.count(state.position, box, t, parts);
-        meet();
-        if (sorts) ws.hash.measure(state.position, t, parts);
-        meet();
-        if (sorts) ws.hash.place(t, parts);
-        meet();
-        if (sorts) ws.hash.scatter(state.position, t, parts);
-        meet();
-        const SpatialHash::Runs runs = ws.hash.crowded_share(t, team);
-        for (int k = 0; k < runs.count; ++k) self_collide_buckets(model, params, state, ws, runs.run[k]);
-        sync(prof.self_collision, [&] {
-          // one thread: its contacts chain (Gauss-Seidel)
-          if (params.self_collision == SelfCollisionMode::robust) robust_self_collide(model, params, state, ws.robust);
-        });
-      }
-      // push masses out of the colliders, at their poses over this step (state.time is its start)
-      collide_range(model, colliders, state, state.time, state.time + params.dt(), mine);
-      // then, on the last thread to get here: springs past the tear limit
-      // break (docs/tearing.md); then no spring longer than 1.1 rest length,
-      // family by family, with the sequential pass's bits either way: a
-      // family is swept by one thread, or by all, each its share of the
-      // family's chains (provot_family_part). Where the last step corrected
-      // more than 1 in 20 springs (the 400x400 seed scene corrects 42%, the
-      // others 0.2-1.2%) all families are shared; otherwise only those along
-      // rows, whose chains lie in each thread's own masses (sharing columns
-      // and diagonals there moved more data between the cores than it saved).
-      const bool stormy = static_cast<std::size_t>(ws.provot_corrections) * 20 > model.spring_count();
-      const bool splits = stormy && provot_splits(model);
-      auto shared = [&](int f) {
-        return team > 1 && (splits || (model.spring_families[f].dy == 0 && n >= shared_rows_threshold));
-      };
-      auto end_step = [&](int corrected) {
-        ws.provot_corrections = corrected;
-        state.time += params.dt();
-        ++state.step_count;
-        ++prof.steps;
-        prof.provot += seconds_since(mark);
-      };
-      // families [f, g) (up to the next shared one) by the last thread to reach the barrier
-      int f = 0, g = 0;
-      auto next_shared = [&] {
-        while (g < spring_family_count && !shared(g)) ++g;
-      };
-      auto sweep_serial_families = [&] {
-        provot_corrected.fetch_add(provot_sweep_families(model, state, f, g), std::memory_order_relaxed);
-        if (g == spring_family_count) end_step(provot_corrected.exchange(0, std::memory_order_relaxed));
-      };
-      next_shared();
-      barrier.wait([&] {
-        prof.colliders += seconds_since(mark);
-        if (params.tearing()) tear_springs(model, params, state);
-        sweep_serial_families();
-      });
-      // family g is shared: every thread sweeps its part, then the serial ones after it
-      while (g < spring_family_count) {
-        provot_corrected.fetch_add(provot_family_part(model, state, g, t, team), std::memory_order_relaxed);
-        f = ++g;
-        next_shared();
-        barrier.wait(sweep_serial_families);
-      }
+      wind_stage(c, team, plan);
+      forces_and_verlet_stage(c, team, plan, shared);
+      self_collision_stage(c, team);
+      colliders_stage(c, plan);
+      tear_and_provot_stage(c, team, shared);
     }
-  }
+  });
 }
 
 void step(const ClothModel& model, const Colliders& colliders, const SimParams& params, ClothState& state,
-          StepWorkspace& ws) {
-  simulate_steps(model, colliders, params, state, ws, 1);
+          StepWorkspace& ws, const StepOptions& options) {
+  simulate_steps(model, colliders, params, state, ws, 1, options);
 }
 
 }  // namespace clothsim

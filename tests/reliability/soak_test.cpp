@@ -37,7 +37,7 @@ double resident_bytes() {
 void soak(const std::string& scene_name) {
   const double seconds = env_number("CLOTHSIM_SOAK_SECONDS", 600);
   clothsim::test::Run run(clothsim::test::shipped_scene(scene_name));
-  run.ws.threads = static_cast<int>(env_number("CLOTHSIM_SOAK_THREADS", 1));
+  run.options.threads = static_cast<int>(env_number("CLOTHSIM_SOAK_THREADS", 1));
   const clothsim::SimParams& params = run.scene.params;
   const int fps = params.frames_per_sec;
   const long total_frames = std::lround(seconds * fps);
@@ -82,7 +82,7 @@ void soak(const std::string& scene_name) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("soak %s: %.0f simulated s (%ld frames, %llu steps) in %.1f s wall, realtime x%.2f, threads %d\n",
               scene_name.c_str(), seconds, total_frames, static_cast<unsigned long long>(run.state.step_count), wall,
-              seconds / wall, run.ws.threads);
+              seconds / wall, run.options.threads);
   std::printf("soak %s: kinetic energy max %.3g J (bound %.3g J), first minute %.3g J, last minute %.3g J\n",
               scene_name.c_str(), max_energy, energy_bound, first_minute_energy, last_minute_energy);
   std::printf("soak %s: resident memory %.2f MiB after the first minute, %.2f MiB at the end\n",

@@ -21,7 +21,6 @@ void SimSession::build(Scene scene, const std::filesystem::path& path) {
   scene.params.validate();
   ClothModel model = build_cloth_model(scene.cloth);
   auto workspace = std::make_unique<StepWorkspace>(model);
-  workspace->threads = threads_;
   // nothing above threw: commit
   scene_ = std::move(scene);
   loaded_colliders_ = scene_.colliders;
@@ -75,7 +74,7 @@ bool SimSession::advance_frame() {
   if (grabbed_) grab_from_ = state_.get(*grabbed_);
   for (int s = 0; s < steps; ++s) {
     if (grabbed_) hold_grabbed(s, steps);
-    step(model_, scene_.colliders, scene_.params, state_, *workspace_);
+    step(model_, scene_.colliders, scene_.params, state_, *workspace_, {.threads = threads_});
   }
   window_step_wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   window_sim_time_ += scene_.params.simulation_steps * scene_.params.dt();

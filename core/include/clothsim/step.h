@@ -24,7 +24,17 @@ struct StepProfile {
   void reset() { *this = StepProfile{}; }
 };
 
+// What one step leaves for the next: hints that steer the schedule and the
+// kernels, never the result (a state stepped with them reset gets the same bits).
+struct StepCarry {
+  int provot_corrections = 0;  // springs Provot corrected in the last step (whether threads share it)
+  // per mass: 1 when the bucket it came first in had a contact last step
+  // (such a bucket skips the quick "any contact?" scan)
+  std::vector<std::uint8_t> bucket_touched_last_step;
+};
+
 // Scratch memory for one model, allocated once: step() allocates nothing.
+// Besides it, what steps carry to the next, and the profile they add to.
 struct StepWorkspace {
   explicit StepWorkspace(const ClothModel& model);
   std::array<Coords, spring_family_count> family_force;  // N, force on slot a of each family
@@ -35,20 +45,17 @@ struct StepWorkspace {
   std::vector<int> vertex_triangle_start, vertex_triangles;
   Coords push_sum;                 // m, self-collision pushes summed per hash entry slot
   std::vector<double> push_count;  // pushes per hash entry slot (a double: added in vectors like the sums, exactly)
-  // per mass: 1 when the bucket it came first in had a contact last step
-  // (a hint: such a bucket skips the quick "any contact?" scan)
-  std::vector<std::uint8_t> bucket_touched_last_step;
   SpatialHash hash;
   RobustSelfCollisionWorkspace robust;  // SelfCollisionMode::robust's hash
+  StepCarry carried;
   StepProfile profile;
-  int provot_corrections = 0;  // springs Provot corrected in the last step (whether threads share it)
-  // 0: the stepper's choice (one thread below 20,000 masses, else OpenMP's
-  // default); k > 0: k threads (at most max_threads(), one below 1,024 masses)
-  int threads = 0;
-  int max_threads() const { return max_threads_; }
+};
 
- private:
-  int max_threads_ = 1;  // the threads the machine can run (OpenMP's count, the processors, at least 2)
+// How to run a step (not what it computes: every choice gives the same bits).
+struct StepOptions {
+  // 0: the stepper's choice (one thread below 20,000 masses, else OpenMP's
+  // default); k > 0: k threads, more than the cores if asked (one below 1,024 masses)
+  int threads = 0;
 };
 
 // The stepper stopped because the cloth became unusable.
@@ -59,18 +66,17 @@ struct Instability {
   std::string reason;
 };
 
-// Advances `state` by params.dt(): spring, wind and external forces, damped Verlet,
-// self-collision, collisions with shapes, tearing (when params.tearing(): tearing.h),
-// then the Provot constraint.
-void step(const ClothModel& model, const Colliders& colliders, const SimParams& params,
-          ClothState& state, StepWorkspace& workspace);
+// Advances `state` by params.dt(). The stages, in the order they run, are
+// simulate_steps() in step.cpp, one line each.
+void step(const ClothModel& model, const Colliders& colliders, const SimParams& params, ClothState& state,
+          StepWorkspace& workspace, const StepOptions& options = {});
 
 // `steps` consecutive steps in one parallel region (threads start once, not
 // once per stage): what the viewer and the headless runner call per frame.
 void simulate_steps(const ClothModel& model, const Colliders& colliders, const SimParams& params,
-                    ClothState& state, StepWorkspace& workspace, int steps);
+                    ClothState& state, StepWorkspace& workspace, int steps, const StepOptions& options = {});
 
-// The stages, in order, each over the whole cloth on the calling thread, for
+// The stages, each over the whole cloth on the calling thread, for
 // tests and benchmarks.
 void accumulate_spring_forces(const ClothModel& model, const SimParams& params,
                               const ClothState& state, StepWorkspace& ws);

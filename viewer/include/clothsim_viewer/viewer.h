@@ -20,7 +20,7 @@ struct ViewerOptions {
   std::string export_dir;            // OBJ sequence export from the start (obj_sequence.h)
   long export_every = 1;             // every K-th simulated frame
   bool force = false;                // export into a non-empty directory
-  int threads = 0;                   // stepper threads; 0 = the stepper's choice (StepWorkspace::threads)
+  int threads = 0;                   // stepper threads; 0 = the stepper's choice (StepOptions::threads)
 };
 
 // Opens the window and runs until ESC, closing the window, or `frames`.
