@@ -24,6 +24,7 @@ set(CORE_TESTS
   robust_self_collision_test
   motion_test
   spin_barrier_test
+  stage_team_test
   stability_test
 )
 # Minutes under the sanitizers: the sanitizer run leaves these out (label slow).
@@ -41,6 +42,20 @@ foreach(t ${CORE_TESTS})
   gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "${TEST_ENV}" LABELS "${labels}" TIMEOUT 900)
 endforeach()
+# The determinism test once per SIMD target listed (run with CLOTHSIM_SIMD=NAME;
+# "default" runs without it: the target the library picks).
+set(CLOTHSIM_DETERMINISM_SIMD_TARGETS default CACHE STRING "SIMD targets the determinism test runs under")
+add_executable(determinism_test determinism_test.cpp)
+target_link_libraries(determinism_test PRIVATE clothsim_core test_support clothsim_options GTest::gtest_main)
+foreach(target ${CLOTHSIM_DETERMINISM_SIMD_TARGETS})
+  set(env "${TEST_ENV}")
+  if(NOT target STREQUAL "default")
+    list(APPEND env "CLOTHSIM_SIMD=${target}")
+  endif()
+  gtest_discover_tests(determinism_test DISCOVERY_TIMEOUT 60 TEST_PREFIX "${target}/"
+    PROPERTIES ENVIRONMENT "${env}" LABELS core TIMEOUT 900)
+endforeach()
+
 # GCC 12 warns inside its own AVX-512 intrinsics where Eigen's eigen solver inlines them
 set_source_files_properties(stability_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 
