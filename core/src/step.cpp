@@ -21,15 +21,16 @@ namespace {
 // Grids smaller than this run on one thread: the barriers cost more than they save.
 constexpr int parallel_threshold = 1024;
 // With the thread count left to the stepper (StepOptions::threads = 0), grids
-// smaller than this run on one thread: on the 2-core machine of
-// docs/performance.md two threads were slower at 50 x 50 and 100 x 100 (each
-// step's positions move between the cores' caches) and faster at 200 x 200.
+// smaller than this run on one thread: each step's positions move between the
+// cores' caches, which costs more than a second thread saves on small grids
+// (measured in docs/performance.md).
 constexpr int auto_parallel_threshold = 20000;
 // Grids smaller than this sweep Provot's families along rows on one thread
 // too, when calm: the barriers between families cost more than the second
 // thread saves.
 constexpr int shared_rows_threshold = 10000;
 
+// The threads a call runs on.
 int team_size(const ClothModel& model, const StepOptions& options) {
   const int n = model.particle_count;
   if (n < parallel_threshold) return 1;
@@ -62,6 +63,7 @@ bool fusable(const ClothModel& model, const SimParams& params, int lead, int tea
   return n >= 3 * lead && share_of(n, 0, team).end >= lead && share_of(n, team - 1, team).begin <= n - lead;
 }
 
+// This thread's shares of the masses and triangles, and which forces path it takes.
 ThreadPlan plan_for(const StepContext& c, const StageTeam& team) {
   const int lead = enabled_max_offset(c.model, c.params);
   return {team.share(c.model.particle_count), team.share(static_cast<int>(c.model.triangles.size())), lead,
@@ -141,11 +143,10 @@ void colliders_stage(const StepContext& c, const ThreadPlan& plan) {
 // Whether family f's Provot sweep is shared by the team, each thread its
 // share of the family's chains (provot_family_part: the sequential pass's
 // bits either way), rather than run by one thread between barriers. Where the
-// last step corrected more than 1 in 20 springs (the 400x400 seed scene
-// corrects 42%, the others 0.2-1.2%) every family is shared; otherwise only
-// those along rows on large cloths, whose chains lie in each thread's own
-// masses (sharing columns and diagonals there moved more data between the
-// cores than it saved).
+// last step corrected more than 1 in 20 springs (a stormy cloth) every family
+// is shared; otherwise only those along rows on large cloths, whose chains
+// lie in each thread's own masses (sharing columns and diagonals of a calm
+// cloth moved more data between the cores than it saved).
 bool provot_shared(const StepContext& c, int team, int f) {
   if (team == 1) return false;
   const bool stormy = static_cast<std::size_t>(c.ws.carried.provot_corrections) * 20 > c.model.spring_count();

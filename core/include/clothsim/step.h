@@ -14,9 +14,10 @@
 
 namespace clothsim {
 
-// Seconds spent in each stage, accumulated until reset(). With all six spring
-// families on, spring forces and Verlet are one pass, booked under forces
-// (integrate stays 0).
+// Seconds spent in each stage of the verlet step, one field per stage (the
+// step's StageTeam books into them: stage_team.h), accumulated until reset().
+// With all six spring families on, spring forces and Verlet are one pass,
+// booked under forces (integrate stays 0).
 struct StepProfile {
   double forces = 0, integrate = 0, self_collision = 0, colliders = 0, provot = 0;
   std::uint64_t steps = 0;
