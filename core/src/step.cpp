@@ -16,6 +16,9 @@
 #include "verlet_kernels.h"
 
 namespace clothsim {
+
+using namespace verlet_solver;
+
 namespace {
 
 // Grids smaller than this run on one thread: the barriers cost more than they save.

@@ -13,7 +13,7 @@
 #include "fused_forces.h"
 #include "step_formulas.h"
 
-namespace clothsim {
+namespace clothsim::verlet_solver {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -328,4 +328,4 @@ void collide_range(const ClothModel& model, const Colliders& colliders, ClothSta
   });
 }
 
-}  // namespace clothsim
+}  // namespace clothsim::verlet_solver

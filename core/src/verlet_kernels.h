@@ -5,7 +5,9 @@
 #include "clothsim/stage_team.h"
 #include "clothsim/step.h"
 
-namespace clothsim {
+// In their own namespace: the names (StepContext, verlet, collide_range) are
+// the verlet solver's, and another solver's may be alike.
+namespace clothsim::verlet_solver {
 
 // The step's inputs and scratch memory, as every kernel reads them.
 struct StepContext {
@@ -46,4 +48,4 @@ void forces_and_verlet_fused(const StepContext& c, Range r, int lead);
 void collide_range(const ClothModel& model, const Colliders& colliders, ClothState& state, double t0,
                    double t1, Range r);
 
-}  // namespace clothsim
+}  // namespace clothsim::verlet_solver
