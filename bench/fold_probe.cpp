@@ -28,14 +28,14 @@ int main(int argc, char** argv) {
   const ClothModel model = build_cloth_model(scene.cloth);
   ClothState state = model.initial_state();
   StepWorkspace ws(model);
-  ws.threads = threads;
+  const StepOptions options{.threads = threads};
   const int frames = static_cast<int>(seconds * scene.params.frames_per_sec + 0.5);
   const int edges = count_mesh_edges(model, state);
   int worst = 0, frames_through = 0;
   double stepping = 0.0, stretch = 0.0;
   for (int f = 0; f < frames; ++f) {
     const auto start = std::chrono::steady_clock::now();
-    simulate_steps(model, scene.colliders, scene.params, state, ws, scene.params.simulation_steps);
+    simulate_steps(model, scene.colliders, scene.params, state, ws, scene.params.simulation_steps, options);
     stepping += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const int through = count_edges_through_triangles(model, state);
     worst = std::max(worst, through);

@@ -24,6 +24,7 @@ set(CORE_TESTS
   robust_self_collision_test
   motion_test
   spin_barrier_test
+  stage_team_test
   stability_test
   xpbd_test
 )
@@ -44,6 +45,20 @@ foreach(t ${CORE_TESTS})
 endforeach()
 # the xpbd test reaches the solver's internal sweeps (core/src/xpbd)
 target_include_directories(xpbd_test PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
+# The determinism test once per SIMD target listed (run with CLOTHSIM_SIMD=NAME;
+# "default" runs without it: the target the library picks).
+set(CLOTHSIM_DETERMINISM_SIMD_TARGETS default CACHE STRING "SIMD targets the determinism test runs under")
+add_executable(determinism_test determinism_test.cpp)
+target_link_libraries(determinism_test PRIVATE clothsim_core test_support clothsim_options GTest::gtest_main)
+foreach(target ${CLOTHSIM_DETERMINISM_SIMD_TARGETS})
+  set(env "${TEST_ENV}")
+  if(NOT target STREQUAL "default")
+    list(APPEND env "CLOTHSIM_SIMD=${target}")
+  endif()
+  gtest_discover_tests(determinism_test DISCOVERY_TIMEOUT 60 TEST_PREFIX "${target}/"
+    PROPERTIES ENVIRONMENT "${env}" LABELS core TIMEOUT 900)
+endforeach()
+
 # GCC 12 warns inside its own AVX-512 intrinsics where Eigen's eigen solver inlines them
 set_source_files_properties(stability_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 
