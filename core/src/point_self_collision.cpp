@@ -86,9 +86,8 @@ struct Pairs {
 // Whether mass e is closer than min_dist to any of the block's lanes set in
 // `lanes`: pairs_with()'s contact test without its key and coincidence
 // tests, so true wherever that finds a contact (the same squared distances,
-// to the bit), and nearly only there: the first pass over all pairs (200x200
-// fold, marking alone: 451 us with the whole test through LaneBits, 302 with
-// it in mask registers, 218 with the distance alone).
+// to the bit), and nearly only there: the first pass over all pairs, where
+// the distance alone is the cheapest test that cannot miss a contact.
 [[gnu::always_inline]] inline bool near_any(const Sorted& s, int e, const Block& b, unsigned lanes,
                                             double min_dist2) {
   return lanes_below(squared_distance(s.x[e] - b.x, s.y[e] - b.y, s.z[e] - b.z), min_dist2, lanes) != 0;

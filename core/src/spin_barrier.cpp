@@ -15,7 +15,7 @@ inline void cpu_relax() {
 #endif
 }
 
-// Pauses before a waiter starts yielding: about 40 us here (20 ns a pause), far longer than a
+// Pauses before a waiter starts yielding (tens of microseconds): far longer than a
 // step's stages take to even out, far shorter than a scheduler time slice.
 constexpr int spins_before_yield = 2000;
 

@@ -1,11 +1,10 @@
 #pragma once
 // A barrier for the stepper's threads that spins instead of sleeping.
-// libgomp's `omp barrier` makes a futex system call on every barrier, which
-// costs about 1.5 us on this kind of (virtual) machine; a step has up to six
-// barriers, and a whole 50x50 step takes tens of microseconds. Spinning costs
-// about 0.07 us (docs/performance.md). A waiter yields its core after a short
-// spin, so an oversubscribed machine (more threads than free cores) still
-// makes progress.
+// libgomp's `omp barrier` makes a futex system call on every barrier, costly
+// next to a 50x50 step of tens of microseconds with up to six barriers;
+// spinning costs a fraction of that (docs/performance.md). A waiter yields
+// its core after a short spin, so an oversubscribed machine (more threads
+// than free cores) still makes progress.
 #include <atomic>
 
 namespace clothsim {
