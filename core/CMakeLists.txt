@@ -16,6 +16,7 @@ add_library(clothsim_core
   src/obj_sequence.cpp
   src/atomic_file.cpp
   src/scene_loader.cpp
+  src/input_file.cpp
   src/bvh.cpp
   src/obj_loader.cpp
   src/mesh_collider.cpp

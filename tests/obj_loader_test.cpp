@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <sys/stat.h>
+
 #include "clothsim/errors.h"
 #include "clothsim/scene.h"
 #include "test_support.h"
@@ -73,6 +75,30 @@ TEST(ObjLoader, MissingFileIsASceneError) {
   EXPECT_EQ(error_of([] { load_obj("/nonexistent/dir/x.obj"); }), ": cannot open the OBJ file");
 }
 
+// Each would block or read without end if the loader opened it: the error comes at once.
+TEST(ObjLoader, RefusesWhatIsNotARegularFile) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "clothsim_obj_not_regular";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path fifo = dir / "pipe.obj";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(error_of([] { load_obj("/dev/zero"); }),
+            ": is not a regular file (a device, FIFO or socket), not an OBJ file");
+  EXPECT_EQ(error_of([&] { load_obj(fifo); }),
+            ": is not a regular file (a device, FIFO or socket), not an OBJ file");
+  EXPECT_EQ(error_of([&] { load_obj(dir); }), ": is a directory, not an OBJ file");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ObjLoader, RefusesAFileOverTheSizeLimit) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "clothsim_obj_too_large.obj";
+  std::ofstream(file) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  std::filesystem::resize_file(file, max_obj_file_bytes + 1);  // sparse: nothing is written
+  EXPECT_EQ(error_of([&] { load_obj(file); }),
+            ": is 268435457 bytes, over the 256 MiB limit for an OBJ file");
+  std::filesystem::remove(file);
+}
+
 TEST(ObjLoader, ShippedTorusIsClosed) {
   const TriangleMesh m = load_obj(test::scene_dir() / "meshes" / "torus.obj");
   EXPECT_EQ(m.vertices.size(), 24u * 12u);
@@ -121,6 +147,8 @@ TEST(ShapeSceneKeys, BadValuesNameTheJsonPath) {
   EXPECT_EQ(err(R"("mesh": {"obj": 3})"), "mesh.obj: expected the path of an OBJ file, got number 3");
   EXPECT_EQ(err(R"("mesh": {"obj": "x.obj", "scale": 0})"), "mesh.scale: expected a number > 0, got 0");
   EXPECT_EQ(err(R"("mesh": {"obj": "no-such-file.obj"})"), "mesh.obj: no-such-file.obj: cannot open the OBJ file");
+  EXPECT_EQ(err(R"("mesh": {"obj": "/dev/zero"})"),
+            "mesh.obj: /dev/zero: is not a regular file (a device, FIFO or socket), not an OBJ file");
 }
 
 TEST(ShapeSceneKeys, ObjErrorsNameSceneFileObjFileAndLine) {

@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <string>
 
 #include "clothsim/errors.h"
+#include "input_file.h"
 
 namespace clothsim {
 namespace {
@@ -102,14 +102,7 @@ TriangleMesh parse_obj(std::string_view text, const std::string& source) {
 }
 
 TriangleMesh load_obj(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw SceneError(path.string(), "", "is a directory, not an OBJ file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path.string(), "", "cannot open the OBJ file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SceneError(path.string(), "", "cannot read the OBJ file");
-  return parse_obj(text.str(), path.string());
+  return parse_obj(read_input_file(path, max_obj_file_bytes, {"an OBJ file", "the OBJ file"}), path.string());
 }
 
 }  // namespace clothsim

@@ -2,7 +2,6 @@
 // Scene, checking every value and naming the file and JSON path of the first
 // one that is wrong.
 #include <cmath>
-#include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <sstream>
@@ -12,6 +11,7 @@
 
 #include "clothsim/errors.h"
 #include "clothsim/scene.h"
+#include "input_file.h"
 
 namespace clothsim {
 
@@ -490,14 +490,8 @@ Scene parse_scene(std::string_view json_text, const std::string& source) {
 }
 
 Scene load_scene(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw SceneError(path.string(), "", "is a directory, not a scene file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path.string(), "", "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw SceneError(path.string(), "", "cannot read the file");
-  return parse_scene(text.str(), path.string());
+  return parse_scene(read_input_file(path, max_scene_file_bytes, {"a scene file", "the file"}),
+                     path.string());
 }
 
 }  // namespace clothsim

@@ -16,6 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sys/stat.h>
+
 #include "cli_process.h"
 #include "clothsim/scene.h"
 
@@ -357,6 +359,34 @@ TEST_F(HeadlessReliability, MissingAndDirectoryScenesAreOneLineErrors) {
   r = clothsim({"--headless", "-f", work.string(), "--frames", "1"}, work);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "clothsim: " + work.string() + ": is a directory, not a scene file\n");
+}
+
+// Opened, each would block (a FIFO with no writer) or read without end
+// (/dev/zero): the loader refuses them from their file type, at once.
+TEST_F(HeadlessReliability, MeshObjThatIsNotARegularFileIsAnErrorAtOnce) {
+  const fs::path fifo = work / "pipe.obj";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  fs::create_directory(work / "meshes.obj");
+  const fs::path scene = work / "mesh.json";
+  const std::string not_regular = ": is not a regular file (a device, FIFO or socket), not an OBJ file\n";
+  for (const auto& [obj, message] : std::vector<std::pair<std::string, std::string>>{
+           {"/dev/zero", "/dev/zero" + not_regular},
+           {"pipe.obj", (work / "pipe.obj").string() + not_regular},
+           {"meshes.obj", (work / "meshes.obj").string() + ": is a directory, not an OBJ file\n"}}) {
+    const std::string cloth = R"("cloth": {"width": 1, "height": 1, "num_width_points": 4, "num_height_points": 3})";
+    write_text(scene, "{" + cloth + R"(, "mesh": {"obj": ")" + obj + "\"}}");
+    const ProcessResult r = clothsim({"--headless", "-f", scene.string(), "--frames", "1"}, work);
+    EXPECT_EQ(r.exit_code, 2) << obj;
+    EXPECT_EQ(r.err, "clothsim: " + scene.string() + ": mesh.obj: " + message) << obj;
+  }
+  ProcessResult r = clothsim({"--headless", "-f", "/dev/zero", "--frames", "1"}, work);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err,
+            "clothsim: /dev/zero: is not a regular file (a device, FIFO or socket), not a scene file\n");
+  r = clothsim({"--headless", "-f", fifo.string(), "--frames", "1"}, work);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "clothsim: " + fifo.string() +
+                       ": is not a regular file (a device, FIFO or socket), not a scene file\n");
 }
 
 }  // namespace

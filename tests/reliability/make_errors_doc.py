@@ -81,6 +81,8 @@ SCENE_CASES = [
      scene('"box": {"center": [0, 0, 0], "half_extents": [0.2, 0, 0.2]}')),
     ("Capsule radius not positive", "capsule.json", scene('"capsule": {"a": [0, 0, 0], "b": [1, 0, 0], "radius": 0}')),
     ("Mesh OBJ file missing", "mesh_missing.json", scene('"mesh": {"obj": "no_such.obj"}')),
+    ("Mesh OBJ file not a regular file (a device)", "mesh_device.json", scene('"mesh": {"obj": "/dev/zero"}')),
+    ("Mesh OBJ path a directory", "mesh_directory.json", scene('"mesh": {"obj": "scenes"}')),
     ("Motion period not positive", "motion_period.json",
      scene('"sphere": {"origin": [0, 0, 0], "radius": 1, '
            '"motion": {"oscillation": {"amplitude": [0, 0.1, 0], "period": 0}}}')),
@@ -122,6 +124,7 @@ def main():
     binary, output = os.path.abspath(sys.argv[1]), sys.argv[2]
     work = tempfile.mkdtemp(prefix="clothsim_errors_")
     try:
+        os.mkdir(os.path.join(work, "scenes"))  # a directory where a file is expected
         rows_scene = []
         for what, name, text in SCENE_CASES:
             with open(os.path.join(work, name), "w") as f:
@@ -134,12 +137,13 @@ def main():
             shown = code(text) if len(text) < 400 else code(text[:14] + "..." + text[-6:]) + \
                 " (200000 levels of `[`)"
             rows_scene.append((what, shown, "clothsim --headless -f " + name, rc, cell(msg[:400])))
-        os.mkdir(os.path.join(work, "scenes"))
         rc, msg = run(binary, work, ["--headless", "-f", "missing.json"])
         rows_scene.append(("Missing file", "*(no such file)*", "clothsim --headless -f missing.json", rc, msg))
         rc, msg = run(binary, work, ["--headless", "-f", "scenes"])
         rows_scene.append(("Directory instead of file", "*(scenes/ is a directory)*",
                            "clothsim --headless -f scenes", rc, msg))
+        rc, msg = run(binary, work, ["--headless", "-f", "/dev/zero"])
+        rows_scene.append(("Device instead of file", "*(/dev/zero)*", "clothsim --headless -f /dev/zero", rc, msg))
 
         with open(os.path.join(work, "small.json"), "w") as f:
             f.write(SMALL)
@@ -202,6 +206,10 @@ def main():
     out.append("The memory estimate is `estimated_memory_bytes()` in `core/include/clothsim/scene.h` "
                "(880 bytes per mass for model, state and workspace, as measured on the heap); grids above 2 GiB are refused "
                "before anything is allocated.\n")
+    out.append("Scene files and mesh OBJ files are read only when they are regular files of at most 64 MiB "
+               "(`max_scene_file_bytes`, scene.h) and 256 MiB (`max_obj_file_bytes`, obj_loader.h): a "
+               "directory, a device, a FIFO, a socket or a larger file is refused before it is opened, so "
+               "nothing blocks or reads without end.\n")
     out.append("## Output files and options\n")
     out.append("Every file is written to `NAME.tmp` and renamed over `NAME` when complete, so an "
                "earlier file is either left as it was or replaced whole; a failed write removes its "

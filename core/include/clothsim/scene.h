@@ -27,8 +27,13 @@ inline constexpr double max_scene_memory_bytes = 2.0 * 1024 * 1024 * 1024;
 // Estimated bytes of model + state + workspace for a grid of `particles` masses.
 double estimated_memory_bytes(double particles);
 
+// The largest scene file load_scene reads: a hand-written scene is a few
+// kilobytes, and parsing JSON takes several times its size in memory.
+inline constexpr std::uintmax_t max_scene_file_bytes = std::uintmax_t{64} << 20;
+
 // Reads and validates a scene file. Throws SceneError naming the file, the JSON
-// path and what was expected.
+// path and what was expected; at once for a directory, a file that is not a
+// regular file (/dev/zero, a FIFO) or one over max_scene_file_bytes.
 Scene load_scene(const std::filesystem::path& path);
 // The same from text; `source` names it in errors.
 Scene parse_scene(std::string_view json_text, const std::string& source);
