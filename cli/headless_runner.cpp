@@ -13,6 +13,7 @@
 #include "clothsim/errors.h"
 #include "clothsim/obj_sequence.h"
 #include "clothsim/scene.h"
+#include "clothsim/self_collision_check.h"
 #include "clothsim/stability.h"
 #include "clothsim/step.h"
 #include "clothsim/tearing.h"
@@ -75,6 +76,9 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
   // said before stepping: past the limit the run goes on, jittering, held by Provot
   const std::string warning = stability_warning(estimate_stability(model, scene.params), scene.params);
   if (!warning.empty()) progress_out << "clothsim: warning: " << o.scene_path.string() << ": " << warning << "\n";
+  const std::string self_collision_warning = point_self_collision_warning(model, scene.params);
+  if (!self_collision_warning.empty())
+    progress_out << "clothsim: warning: " << o.scene_path.string() << ": " << self_collision_warning << "\n";
   ClothState state = model.initial_state();
   StepWorkspace ws(model);
   ws.threads = o.threads;

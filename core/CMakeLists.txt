@@ -27,6 +27,7 @@ add_library(clothsim_core
   src/motion.cpp
   src/shading.cpp
   src/stability.cpp
+  src/self_collision_check.cpp
 )
 target_include_directories(clothsim_core PUBLIC include)
 target_link_libraries(clothsim_core

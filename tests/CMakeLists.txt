@@ -25,6 +25,7 @@ set(CORE_TESTS
   motion_test
   spin_barrier_test
   stability_test
+  self_collision_check_test
 )
 # Minutes under the sanitizers: the sanitizer run leaves these out (label slow).
 set(SLOW_TESTS reference_step_test scenes_end_to_end_test robust_self_collision_test)

@@ -389,4 +389,21 @@ TEST_F(HeadlessReliability, MeshObjThatIsNotARegularFileIsAnErrorAtOnce) {
                        ": is not a regular file (a device, FIFO or socket), not a scene file\n");
 }
 
+// The 200 x 200 fold: its 2 thickness covers the cells but stops only slow approaches.
+TEST_F(HeadlessReliability, FoldThePointTestCannotHoldIsWarnedOfWithTheRemedies) {
+  const fs::path scene = work / "fine_fold.json";
+  write_text(
+      scene,
+      R"({"cloth": {"width": 1, "height": 1, "num_width_points": 200, "num_height_points": 200,)"
+      R"( "thickness": 0.002375, "orientation": 1}, "plane": {"point": [0, 0, 0], "normal": [0, 1, 0]}})");
+  const ProcessResult r = clothsim({"--headless", "-f", scene.string(), "--frames", "0"}, work);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("clothsim: warning: " + scene.string() +
+                       ": the point self-collision cannot keep this cloth from passing through itself: "),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("use \"self_collision\": \"robust\" or \"solver\": \"xpbd\"\n"), std::string::npos)
+      << r.err;
+}
+
 }  // namespace

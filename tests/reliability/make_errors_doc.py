@@ -98,7 +98,9 @@ SCENE_CASES = [
 ]
 
 SMALL = ('{"cloth": {"width": 1, "height": 1, "num_width_points": 6, "num_height_points": 5, '
-         '"pinned": [[0, 0], [5, 0]]}, "frames_per_sec": 30, "simulation_steps": 5}')
+         '"pinned": [[0, 0], [5, 0]]}, "frames_per_sec": 30, "simulation_steps": 5, "self_collision": false}')
+COARSE = ('{"cloth": {"width": 1, "height": 1, "num_width_points": 16, "num_height_points": 16, '
+          '"thickness": 0.0095, "orientation": 1}, "plane": {"point": [0, 0, 0], "normal": [0, 1, 0]}}')
 EXPLODE = ('{"cloth": {"width": 1, "height": 1, "num_width_points": 10, "num_height_points": 10, '
            '"ks": 1e9, "pinned": [[0, 0], [9, 0]]}, "frames_per_sec": 30, "simulation_steps": 1}')
 
@@ -176,6 +178,11 @@ def main():
         rc, msg = run(binary, work, ["--headless", "-f", "explode.json", "--frames", "100"])
         rows_out.append(("Unstable simulation", code(EXPLODE), "clothsim --headless -f explode.json --frames 100",
                          rc, msg))
+        with open(os.path.join(work, "coarse.json"), "w") as f:
+            f.write(COARSE)
+        rc, msg = run(binary, work, ["--headless", "-f", "coarse.json", "--frames", "1"])
+        rows_out.append(("Point self-collision cannot hold (a warning; the run goes on)", code(COARSE),
+                         "clothsim --headless -f coarse.json --frames 1", rc, msg))
     finally:
         shutil.rmtree(work)
 
@@ -224,6 +231,9 @@ def main():
                "exported, and the summary (stdout and `--summary`) has `\"finite\": false`, `null` for "
                "`centroid`, `lowest_point` and `max_stretch`, and an `unstable` object with `step`, "
                "`particle` and `reason`.\n")
+    out.append("The self-collision warning is `point_self_collision_warning()` in "
+               "`core/include/clothsim/self_collision_check.h` (docs/self-collision.md, \"When the point test "
+               "cannot hold\"); it comes before the first step, and only in the `point` mode.\n")
     with open(output, "w") as f:
         f.write("\n".join(out))
 

@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "clothsim/errors.h"
+#include "clothsim/self_collision_check.h"
 
 namespace clothsim {
 namespace {
@@ -174,6 +175,9 @@ void Panel::draw_parameters(SimSession& session) {
     edited.self_collision = static_cast<SelfCollisionMode>(self_collision);
     changed = true;
   }
+  // the scene's cloth with the point test that cannot hold it: said where the mode is chosen
+  if (const std::string w = point_self_collision_warning(session.model(), edited); !w.empty())
+    wrapped_text(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), w, long_message_width());
 
   ImGui::Separator();
   ImGui::TextUnformatted("Wind (docs/wind.md)");
