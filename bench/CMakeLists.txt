@@ -1,6 +1,6 @@
 find_package(benchmark REQUIRED)
 
-# The table of issue 6: steps/s, realtime factor, per-stage ms and memory.
+# The benchmark table (docs/performance.md): steps/s, realtime factor, per-stage ms and memory.
 add_executable(clothsim-bench clothsim_bench.cpp bench_scenes.cpp)
 target_link_libraries(clothsim-bench PRIVATE clothsim_core clothsim_options CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(clothsim-bench PRIVATE CLOTHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

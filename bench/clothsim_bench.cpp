@@ -1,4 +1,4 @@
-// clothsim-bench: realtime factor of the issue-6 table, on 1 and 2 threads.
+// clothsim-bench: the realtime factor table of docs/performance.md, on 1 and 2 threads.
 // Each row warms up for 0.25 simulated seconds, then times chunks of steps
 // (at least 0.4 s of wall time each) and reports the median.
 #include <sys/resource.h>

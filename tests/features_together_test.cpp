@@ -1,4 +1,4 @@
-// Issue 4's extensions at once (scene/together.json): a tearing cloth in a
+// The extensions at once (scene/together.json): a tearing cloth in a
 // gusty wind, dropped on a box that circles and spins, with self-collision on.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-# The interactive viewer (issue 3): GLFW window, OpenGL 3.3 core via libepoxy,
+# The interactive viewer: GLFW window, OpenGL 3.3 core via libepoxy,
 # Dear ImGui panel. Two libraries:
 #   clothsim_viewer_logic  camera maths, key scripts, CPU-side mesh buffers, the
 #                          simulation session: no GL, unit-tested without a window

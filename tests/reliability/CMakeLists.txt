@@ -1,4 +1,4 @@
-# Reliability tests (issue 5): hostile inputs and outputs through the clothsim
+# Reliability tests: hostile inputs and outputs through the clothsim
 # binary, the fuzzer's crash inputs, and the soak (label `soak`, not in the
 # default run: ctest -L soak).
 find_package(nlohmann_json 3.10 REQUIRED)
