@@ -24,3 +24,9 @@ find_package(Threads REQUIRED)
 add_executable(clothsim-machine-probe machine_probe.cpp)
 target_link_libraries(clothsim-machine-probe PRIVATE clothsim_options CLI11::CLI11 Threads::Threads)
 set_target_properties(clothsim-machine-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Crossings of the scaled fold against the point self-collision check's verdict.
+add_executable(clothsim-crossings-probe crossings_probe.cpp bench_scenes.cpp)
+target_link_libraries(clothsim-crossings-probe PRIVATE clothsim_core clothsim_options CLI11::CLI11)
+target_compile_definitions(clothsim-crossings-probe PRIVATE CLOTHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+set_target_properties(clothsim-crossings-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
