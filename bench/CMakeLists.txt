@@ -1,6 +1,6 @@
 find_package(benchmark REQUIRED)
 
-# The table of issue 6: steps/s, realtime factor, per-stage ms and memory.
+# The benchmark table (docs/performance.md): steps/s, realtime factor, per-stage ms and memory.
 add_executable(clothsim-bench clothsim_bench.cpp bench_scenes.cpp)
 target_link_libraries(clothsim-bench PRIVATE clothsim_core clothsim_options CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(clothsim-bench PRIVATE CLOTHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -30,3 +30,9 @@ add_executable(clothsim-fold-probe fold_probe.cpp bench_scenes.cpp)
 target_link_libraries(clothsim-fold-probe PRIVATE clothsim_core clothsim_options CLI11::CLI11)
 target_compile_definitions(clothsim-fold-probe PRIVATE CLOTHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(clothsim-fold-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Crossings of the scaled fold against the point self-collision check's verdict.
+add_executable(clothsim-crossings-probe crossings_probe.cpp bench_scenes.cpp)
+target_link_libraries(clothsim-crossings-probe PRIVATE clothsim_core clothsim_options CLI11::CLI11)
+target_compile_definitions(clothsim-crossings-probe PRIVATE CLOTHSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+set_target_properties(clothsim-crossings-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

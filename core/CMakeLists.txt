@@ -19,6 +19,7 @@ add_library(clothsim_core
   src/obj_sequence.cpp
   src/atomic_file.cpp
   src/scene_loader.cpp
+  src/input_file.cpp
   src/bvh.cpp
   src/obj_loader.cpp
   src/mesh_collider.cpp
@@ -32,6 +33,7 @@ add_library(clothsim_core
   src/xpbd/xpbd_step.cpp
   src/xpbd/distance_constraints.cpp
   src/xpbd/self_contacts.cpp
+  src/self_collision_check.cpp
 )
 target_include_directories(clothsim_core PUBLIC include)
 target_link_libraries(clothsim_core
