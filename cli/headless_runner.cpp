@@ -1,17 +1,19 @@
 #include "headless_runner.h"
 
 #include <chrono>
-#include <optional>
 #include <cmath>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <string>
-
-#include <nlohmann/json.hpp>
+#include <vector>
 
 #include "clothsim/atomic_file.h"
 #include "clothsim/cloth_metrics.h"
 #include "clothsim/errors.h"
 #include "clothsim/obj_sequence.h"
+#include "clothsim/point_cache.h"
 #include "clothsim/scene.h"
 #include "clothsim/stability.h"
 #include "clothsim/step.h"
@@ -80,6 +82,18 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
   ws.threads = o.threads;
   std::optional<ObjSequence> exporter;
   if (!o.export_dir.empty()) exporter.emplace(o.export_dir, o.export_every, o.force, model, state);
+  std::vector<std::unique_ptr<PointCache>> caches;
+  if (!o.pc2_path.empty())
+    caches.push_back(
+        std::make_unique<PointCache>(o.pc2_path, PointCacheFormat::pc2, o.export_every, model, state));
+  if (!o.mdd_path.empty())
+    caches.push_back(
+        std::make_unique<PointCache>(o.mdd_path, PointCacheFormat::mdd, o.export_every, model, state));
+  if (!caches.empty() && scene.params.tearing())
+    progress_out
+        << "clothsim: note: " << o.scene_path.string()
+        << ": the cloth can tear; a point cache keeps every vertex and frame 0's faces, so a tear shows "
+           "as stretched triangles (the OBJ sequence drops torn ones)\n";
 
   Progress progress(progress_out, o.progress_bar, total_frames);
   Instability instability;
@@ -92,9 +106,12 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
     instability = check_stability(model, state);
     if (instability.unstable) break;  // nothing non-finite reaches an export
     if (exporter) exporter->after_frame(model, state);
+    for (auto& cache : caches) cache->after_frame(state);
     progress.update(frame, state.time / std::max(elapsed(), 1e-9));
   }
   const double wall = elapsed();
+  // an unstable run's caches end with its last stable frame, as its OBJ sequence does
+  for (auto& cache : caches) cache->finish();
   if (total_frames == 0) progress.update(0, 0.0);
 
   const bool finite = all_finite(state) && !instability.unstable;

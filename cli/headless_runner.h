@@ -1,6 +1,6 @@
 #pragma once
 // The headless runner: simulates a scene without a window, exports OBJ
-// frames and writes a JSON summary.
+// frames and point caches and writes a JSON summary.
 #include <cstdint>
 #include <filesystem>
 #include <iosfwd>
@@ -14,7 +14,9 @@ struct HeadlessOptions {
   std::optional<double> seconds;         // simulated seconds (default 5 s)
   std::optional<std::uint64_t> seed;     // overrides the scene's seed
   std::filesystem::path export_dir;      // empty: no OBJ export
-  long export_every = 1;                 // frames between exports
+  std::filesystem::path pc2_path;        // empty: no PC2 point cache (point_cache.h)
+  std::filesystem::path mdd_path;        // empty: no MDD point cache
+  long export_every = 1;                 // frames between exports (OBJ frames and cache samples)
   std::filesystem::path summary_path;    // empty: printed only
   bool force = false;                    // write into a non-empty export directory
   int threads = 0;                       // 0: the stepper's choice (StepWorkspace::threads)

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   std::optional<long> frames;
   std::optional<double> seconds;
   std::optional<std::uint64_t> seed;
-  std::string export_dir, summary_file, screenshot, keys, mouse, record_dir;
+  std::string export_dir, summary_file, screenshot, keys, mouse, record_dir, pc2_file, mdd_file;
 
   app.add_option("-f,--file", scene_file, "Scene JSON file to open (default: scene/pinned2.json)");
   app.add_flag("--headless", headless, "Simulate without a window and print a summary");
@@ -31,7 +31,11 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "Seed of the vertical cloth's random z offsets (overrides the scene)");
   app.add_option("--export-obj", export_dir,
                  "Directory for OBJ frames: frame_000000.obj, ... (headless, or the viewer from its start)");
-  app.add_option("--every", run.export_every, "Export every K-th frame (default 1)");
+  app.add_option("--export-pc2", pc2_file,
+                 "PC2 point cache of the cloth's vertices (Blender's Mesh Cache; docs/capture.md)");
+  app.add_option("--export-mdd", mdd_file, "MDD point cache of the cloth's vertices (Blender's Mesh Cache)");
+  app.add_option("--every", run.export_every,
+                 "Export every K-th frame (default 1): OBJ frames and cache samples");
   app.add_option("--summary", summary_file, "Also write the summary as JSON to this file");
   app.add_flag("--force", run.force, "Allow writing into an existing, non-empty export directory");
   app.add_option("--threads", run.threads, "Threads for the stepper (default: one below 20,000 masses, all cores above)");
@@ -63,6 +67,8 @@ int main(int argc, char** argv) {
       run.seconds = seconds;
       run.seed = seed;
       run.export_dir = export_dir;
+      run.pc2_path = pc2_file;
+      run.mdd_path = mdd_file;
       run.summary_path = summary_file;
       run.progress_bar = isatty(STDERR_FILENO);
       return clothsim::run_headless(run, std::cout, std::cerr);

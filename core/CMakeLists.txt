@@ -14,6 +14,7 @@ add_library(clothsim_core
   src/cloth_mesh.cpp
   src/obj_export.cpp
   src/obj_sequence.cpp
+  src/point_cache.cpp
   src/atomic_file.cpp
   src/scene_loader.cpp
   src/bvh.cpp

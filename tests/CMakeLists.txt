@@ -11,6 +11,7 @@ set(CORE_TESTS
   provot_test
   scene_loader_test
   obj_export_test
+  point_cache_test
   cloth_metrics_test
   reference_step_test
   scenes_end_to_end_test
