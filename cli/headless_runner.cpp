@@ -127,6 +127,8 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
       {"torn_springs", state.torn_springs},
       {"intact_triangles", intact_triangle_count(model, state)},
       {"finite", finite},
+      // the positions' bits (state_hash), as the Python module's Simulation.state_hash
+      {"state_hash", state_hash(state)},
   };
   // Non-finite numbers have no JSON form; an unstable run reports null there.
   if (finite) {

@@ -15,6 +15,7 @@ add_library(clothsim_core
   src/obj_export.cpp
   src/obj_sequence.cpp
   src/point_cache.cpp
+  src/simulation.cpp
   src/atomic_file.cpp
   src/scene_loader.cpp
   src/bvh.cpp
@@ -28,7 +29,13 @@ add_library(clothsim_core
   src/shading.cpp
   src/stability.cpp
 )
-target_include_directories(clothsim_core PUBLIC include)
+target_include_directories(clothsim_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The build's options and the header-only JSON library stay out of the
+# installed package (cmake/package.cmake); a static library's users link OpenMP.
 target_link_libraries(clothsim_core
   PUBLIC Eigen3::Eigen
-  PRIVATE clothsim_options nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+  PRIVATE $<BUILD_INTERFACE:clothsim_options> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> OpenMP::OpenMP_CXX)
+# position-independent, so the Python module (a shared object) and other shared libraries can link it
+set_target_properties(clothsim_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME core)
+add_library(clothsim::core ALIAS clothsim_core)

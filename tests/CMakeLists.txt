@@ -12,6 +12,7 @@ set(CORE_TESTS
   scene_loader_test
   obj_export_test
   point_cache_test
+  simulation_test
   cloth_metrics_test
   reference_step_test
   scenes_end_to_end_test
@@ -56,4 +57,39 @@ if(TARGET clothsim_viewer)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reliability/CMakeLists.txt)
   add_subdirectory(reliability)
+endif()
+
+# The Python module's pytest suite (tests/python), one ctest entry.
+if(TARGET clothsim_python)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy, pytest"
+    RESULT_VARIABLE python_test_modules_missing OUTPUT_QUIET ERROR_QUIET)
+  if(python_test_modules_missing)
+    message(STATUS "clothsim: no Python tests (needs python3-numpy and python3-pytest: scripts/install-deps.sh test)")
+  else()
+    add_test(NAME python_module
+      COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python_module PROPERTIES LABELS core TIMEOUT 600
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CLOTHSIM_BINARY=$<TARGET_FILE:clothsim>;CLOTHSIM_SCENE_DIR=${CMAKE_SOURCE_DIR}/scene;OMP_WAIT_POLICY=passive")
+  endif()
+endif()
+
+# The installed CMake package, used from a project outside the tree
+# (tests/package). Not under the sanitizers: the consumer would need their
+# runtime, and the library it links is the code the rest of the suite tests.
+if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  add_test(NAME cmake_package
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_test
+      -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DCLOTHSIM=$<TARGET_FILE:clothsim>
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.cmake)
+  set_tests_properties(cmake_package PROPERTIES LABELS core TIMEOUT 900)
+endif()
+
+# The point caches played by Blender's Mesh Cache modifier (tests/blender);
+# skipped, with a message, when blender is not installed.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME point_cache_blender
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/blender/point_cache_blender_test.py
+      $<TARGET_FILE:clothsim> ${CMAKE_SOURCE_DIR}/scene/sphere.json ${CMAKE_CURRENT_BINARY_DIR}/blender_test)
+  set_tests_properties(point_cache_blender PROPERTIES LABELS core TIMEOUT 900 SKIP_RETURN_CODE 77)
 endif()
