@@ -5,9 +5,12 @@ set -euo pipefail
 what="${1:-all}"
 
 build_pkgs=(cmake g++ make pkg-config libeigen3-dev nlohmann-json3-dev libcli11-dev
-  libstb-dev libomp-dev libglfw3-dev libimgui-dev libepoxy-dev libgl-dev)
+  libstb-dev libomp-dev libglfw3-dev libimgui-dev libepoxy-dev libgl-dev
+  python3-dev pybind11-dev python3-numpy)
+# blender: the point cache test plays the caches in it (about 80 MB to fetch,
+# three minutes to install); without it that one test is skipped
 test_pkgs=(libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri
-  libglx-mesa0 clang libclang-rt-14-dev)
+  libglx-mesa0 clang libclang-rt-14-dev python3-pytest blender)
 
 pkgs=("${build_pkgs[@]}")
 [ "$what" = build ] || pkgs+=("${test_pkgs[@]}")
