@@ -1,0 +1,52 @@
+# cmake -DBUILD_DIR=... -DWORK_DIR=... -DSOURCE_DIR=... -DCLOTHSIM=... -P package_test.cmake
+# Installs the build into a fresh prefix, builds tests/package/consumer against
+# it with find_package(clothsim), runs it on a scene and compares its one step
+# frame with the headless runner's; checks the pkg-config file points there too.
+function(run)
+  execute_process(COMMAND ${ARGV} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGV}\n${out}\n${err}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+endfunction()
+
+file(REMOVE_RECURSE ${WORK_DIR})
+set(prefix ${WORK_DIR}/prefix)
+run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+foreach(f include/clothsim/step.h include/clothsim/scene.h)
+  if(NOT EXISTS ${prefix}/${f})
+    message(FATAL_ERROR "not installed: ${f}")
+  endif()
+endforeach()
+
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/package/consumer -B ${WORK_DIR}/consumer
+  -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix})
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/consumer)
+set(scene ${SOURCE_DIR}/scene/pinned2.json)
+run(${WORK_DIR}/consumer/consumer ${scene})
+string(STRIP "${out}" consumer_line)
+
+run(${CLOTHSIM} --headless -f ${scene} --frames 1 --threads 1 --summary ${WORK_DIR}/summary.json)
+file(READ ${WORK_DIR}/summary.json summary)
+string(JSON particles GET "${summary}" particles)
+string(JSON steps GET "${summary}" steps)
+string(JSON hash GET "${summary}" state_hash)
+set(expected "particles=${particles} steps=${steps} state_hash=${hash}")
+if(NOT consumer_line STREQUAL expected)
+  message(FATAL_ERROR "the installed library stepped differently:\n  consumer: ${consumer_line}\n  headless: ${expected}")
+endif()
+message(STATUS "consumer: ${consumer_line}")
+
+find_program(PKG_CONFIG pkg-config REQUIRED)
+set(ENV{PKG_CONFIG_PATH} ${prefix}/lib/pkgconfig:${prefix}/lib/x86_64-linux-gnu/pkgconfig)
+run(${PKG_CONFIG} --cflags --libs clothsim)
+file(REAL_PATH ${prefix} real_prefix)
+if(NOT out MATCHES "-I[^ ]*/include" OR NOT out MATCHES "-lclothsim_core")
+  message(FATAL_ERROR "pkg-config clothsim: ${out}")
+endif()
+string(REGEX MATCH "-L([^ \n]+)" _ "${out}")
+file(REAL_PATH ${CMAKE_MATCH_1} libdir)
+if(NOT EXISTS ${libdir}/libclothsim_core.a)
+  message(FATAL_ERROR "pkg-config's -L${CMAKE_MATCH_1} has no libclothsim_core.a")
+endif()
+message(STATUS "pkg-config clothsim: ${out}")
