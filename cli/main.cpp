@@ -85,6 +85,8 @@ int main(int argc, char** argv) {
     view.record_dir = record_dir;
     view.export_dir = export_dir;
     view.export_every = run.export_every;
+    view.pc2_path = pc2_file;
+    view.mdd_path = mdd_file;
     view.force = run.force;
     view.threads = run.threads;
     return clothsim::run_viewer(view);

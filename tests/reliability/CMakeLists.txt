@@ -33,3 +33,10 @@ target_link_libraries(soak_test PRIVATE clothsim_core test_support clothsim_opti
 gtest_discover_tests(soak_test DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS soak TIMEOUT 1800
   ENVIRONMENT "CLOTHSIM_SCENE_DIR=${CMAKE_SOURCE_DIR}/scene")
+
+# --export-pc2 / --export-mdd through the binary (point caches: docs/capture.md).
+add_executable(point_cache_cli_test point_cache_cli_test.cpp)
+target_link_libraries(point_cache_cli_test PRIVATE reliability_support clothsim_options GTest::gtest_main)
+add_dependencies(point_cache_cli_test clothsim)
+gtest_discover_tests(point_cache_cli_test DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "CLOTHSIM_BINARY=$<TARGET_FILE:clothsim>" LABELS reliability TIMEOUT 300)

@@ -157,6 +157,8 @@ def main():
              ["--export-obj", "notes.txt/frames", "--frames", "2"]),
             ("Summary path under a regular file", "notes.txt is a file",
              ["--summary", "notes.txt/summary.json", "--frames", "2"]),
+            ("Point cache path under a regular file", "notes.txt is a file",
+             ["--export-pc2", "notes.txt/cloth.pc2", "--frames", "2"]),
             ("--every below 1", "", ["--export-obj", "out", "--every", "0", "--frames", "2"]),
             ("Negative --frames", "", ["--frames", "-1"]),
             ("Both --frames and --seconds", "", ["--frames", "2", "--seconds", "1"]),

@@ -8,6 +8,7 @@
 #include <cinttypes>
 #include <cstdio>
 #include <iostream>
+#include <utility>
 
 #include "clothsim/errors.h"
 #include "clothsim_viewer/mesh_buffers.h"
@@ -226,6 +227,7 @@ void App::load(const std::filesystem::path& path) {
     panel_.set_error("");
     reported_instability_ = false;
     if (obj_export_) stop_obj_export();  // the files would mix two cloths
+    end_point_caches();                  // the new cloth's vertex count may differ
     std::printf("clothsim: opened %s\n", path.string().c_str());
     std::fflush(stdout);
   } else {
@@ -293,6 +295,49 @@ void App::stop_obj_export() {
               obj_export_->dir().c_str());
   std::fflush(stdout);
   obj_export_.reset();
+}
+
+bool App::start_point_caches() {
+  try {
+    for (const auto& [path, format] : {std::pair{options_.pc2_path, PointCacheFormat::pc2},
+                                       std::pair{options_.mdd_path, PointCacheFormat::mdd}})
+      if (!path.empty())
+        point_caches_.push_back(std::make_unique<PointCache>(path, format, options_.export_every,
+                                                             session_.model(), session_.state()));
+  } catch (const Error& e) {
+    point_caches_.clear();
+    report_capture_error(e.what());
+    return false;
+  }
+  return true;
+}
+
+bool App::sample_point_caches() {
+  try {
+    for (auto& cache : point_caches_) cache->after_frame(session_.state());
+  } catch (const Error& e) {
+    point_caches_.clear();  // the others end with it, leaving no files
+    report_capture_error(e.what());
+    return false;
+  }
+  return true;
+}
+
+bool App::end_point_caches() {
+  bool ok = true;
+  for (auto& cache : point_caches_) {
+    try {
+      cache->finish();
+      std::printf("clothsim: %s cache saved: %ld samples in %s\n", point_cache_format_name(cache->format()),
+                  cache->samples(), cache->path().c_str());
+    } catch (const Error& e) {
+      report_capture_error(e.what());
+      ok = false;
+    }
+  }
+  std::fflush(stdout);
+  point_caches_.clear();
+  return ok;
 }
 
 void App::start_recording(const std::filesystem::path& dir) {
@@ -376,6 +421,7 @@ int App::run() {
     start_obj_export(options_.export_dir, options_.export_every, options_.force);
     if (!obj_export_) return 2;
   }
+  if (!start_point_caches()) return 2;
   auto last = std::chrono::steady_clock::now();
   // the first scene before any key: a scripted "0:4" overrides the scene's mode
   show_new_scene();
@@ -410,6 +456,7 @@ int App::run() {
             exit_code = 2;
           }
         }
+        if (!point_caches_.empty() && !sample_point_caches()) exit_code = 2;
       } else if (!reported_instability_) {
         const Instability& u = session_.instability();
         std::fprintf(stderr, "clothsim: the simulation became unstable at step %" PRIu64 ": %s (press R)\n",
@@ -436,6 +483,7 @@ int App::run() {
   }
   // what was still being captured ends with the run; a scripted run waits for its video
   if (obj_export_) stop_obj_export();
+  if (!end_point_caches()) exit_code = 2;
   if (recording_) stop_recording();
   if (video_.state() == VideoEncoder::State::running) {
     video_.wait();

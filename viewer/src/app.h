@@ -4,13 +4,15 @@
 #include <chrono>
 #include <deque>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "clothsim/obj_sequence.h"
+#include "clothsim/point_cache.h"
 #include "clothsim_viewer/appearance.h"
-#include "clothsim_viewer/capture.h"
 #include "clothsim_viewer/camera.h"
+#include "clothsim_viewer/capture.h"
 #include "clothsim_viewer/key_script.h"
 #include "clothsim_viewer/mouse_script.h"
 #include "clothsim_viewer/picking.h"
@@ -62,6 +64,10 @@ class App {
   // capture (docs/capture.md): each reports to the terminal and the panel
   void start_obj_export(const std::filesystem::path& dir, long every, bool force);
   void stop_obj_export();
+  // --export-pc2 / --export-mdd: false (and said why) when a cache fails
+  bool start_point_caches();
+  bool sample_point_caches();
+  bool end_point_caches();
   void start_recording(const std::filesystem::path& dir);
   void stop_recording();
   void report_video();
@@ -78,6 +84,7 @@ class App {
   Appearance appearance_;
 
   std::optional<ObjSequence> obj_export_;
+  std::vector<std::unique_ptr<PointCache>> point_caches_;
   std::optional<PngSequence> recording_;
   VideoEncoder video_;
   std::filesystem::path ffmpeg_;  // found on PATH at start; empty when absent

@@ -18,7 +18,8 @@ struct ViewerOptions {
   std::string mouse;                 // scripted mouse "FRAME:ACTION:X:Y,..." (mouse_script.h)
   std::string record_dir;            // every frame saved as PNG into this directory (a video at the end with ffmpeg)
   std::string export_dir;            // OBJ sequence export from the start (obj_sequence.h)
-  long export_every = 1;             // every K-th simulated frame
+  std::string pc2_path, mdd_path;    // point caches from the start (point_cache.h), ended with the run
+  long export_every = 1;             // every K-th simulated frame (OBJ frames and cache samples)
   bool force = false;                // export into a non-empty directory
   int threads = 0;                   // stepper threads; 0 = the stepper's choice (StepWorkspace::threads)
 };
