@@ -80,6 +80,7 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   add_test(NAME cmake_package
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_test
       -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DCLOTHSIM=$<TARGET_FILE:clothsim>
+      -DPYTHON=$<$<TARGET_EXISTS:clothsim_python>:${Python3_EXECUTABLE}>
       -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.cmake)
   set_tests_properties(cmake_package PROPERTIES LABELS core TIMEOUT 900)
 endif()

@@ -1,7 +1,8 @@
-# cmake -DBUILD_DIR=... -DWORK_DIR=... -DSOURCE_DIR=... -DCLOTHSIM=... -P package_test.cmake
+# cmake -DBUILD_DIR=... -DWORK_DIR=... -DSOURCE_DIR=... -DCLOTHSIM=... [-DPYTHON=...] -P package_test.cmake
 # Installs the build into a fresh prefix, builds tests/package/consumer against
 # it with find_package(clothsim), runs it on a scene and compares its one step
-# frame with the headless runner's; checks the pkg-config file points there too.
+# frame with the headless runner's; checks the pkg-config file points there
+# too, and that the installed Python module imports from there.
 function(run)
   execute_process(COMMAND ${ARGV} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
@@ -50,3 +51,15 @@ if(NOT EXISTS ${libdir}/libclothsim_core.a)
   message(FATAL_ERROR "pkg-config's -L${CMAKE_MATCH_1} has no libclothsim_core.a")
 endif()
 message(STATUS "pkg-config clothsim: ${out}")
+
+# the Python module, where the install put it
+if(PYTHON)
+  file(GLOB module ${prefix}/lib/python*/dist-packages/clothsim*.so)
+  get_filename_component(module_dir "${module}" DIRECTORY)
+  set(ENV{PYTHONPATH} "${module_dir}")
+  run(${PYTHON} -c "import clothsim\nprint(clothsim.__file__, clothsim.load('${scene}').particle_count)")
+  if(NOT out MATCHES "^${module_dir}/clothsim[^ ]*\\.so ${particles}\n$")
+    message(FATAL_ERROR "the installed Python module: ${out}")
+  endif()
+  message(STATUS "python: ${out}")
+endif()
