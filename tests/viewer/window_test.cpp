@@ -647,6 +647,22 @@ TEST(ViewerCapture, ViewerObjExportMatchesTheHeadlessOne) {
   EXPECT_FALSE(fs::exists(r.dir / "obj" / "frame_000006.obj"));
 }
 
+TEST(ViewerCapture, ViewerPointCachesMatchTheHeadlessOnes) {
+  REQUIRE_XVFB();
+  const ViewerRun r = run_clothsim("-f '" + scene("pinned2") +
+                                   "' --frames 5 --export-pc2 c.pc2 --export-mdd c.mdd --every 2");
+  ASSERT_EQ(r.rc, 0) << describe(r);
+  EXPECT_NE(r.out.find("clothsim: PC2 cache saved: 3 samples in c.pc2"), std::string::npos) << describe(r);
+  EXPECT_NE(r.out.find("clothsim: MDD cache saved: 3 samples in c.mdd"), std::string::npos) << describe(r);
+  const std::string headless =
+      "cd '" + r.dir.string() + "' && '" + CLOTHSIM_BINARY + "' --headless --threads 1 -f '" +
+      scene("pinned2") + "' --frames 5 --export-pc2 h.pc2 --export-mdd h.mdd --every 2 > /dev/null 2>&1";
+  ASSERT_EQ(std::system(headless.c_str()), 0);
+  EXPECT_EQ(read_file(r.dir / "c.pc2"), read_file(r.dir / "h.pc2"));
+  EXPECT_EQ(read_file(r.dir / "c.mdd"), read_file(r.dir / "h.mdd"));
+  EXPECT_EQ(read_file(r.dir / "c.pc2").size(), 32u + 3 * 2500 * 12);
+}
+
 TEST(ViewerCapture, TheExportKeyStartsAndStopsAnObjSequence) {
   REQUIRE_XVFB();
   // E at frame 1 writes the state then, frames 1 and 2 are simulated, E at frame 3 stops
