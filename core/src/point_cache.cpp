@@ -119,6 +119,7 @@ void PointCache::finish() {
       if (n == 0) break;
       ok = std::fwrite(chunk.data(), 1, n, out) == n;
     }
+    if (in && std::ferror(in)) ok = false;  // a read error also ends the loop above
     const int err = errno;
     if (in) std::fclose(in);
     samples_ = out;  // closed, or removed on failure, below
