@@ -59,7 +59,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/reliability/CMakeLists.txt)
   add_subdirectory(reliability)
 endif()
 
-# The Python module's pytest suite (tests/python), one ctest entry.
+# The Python module's pytest suite (tests/python), one ctest entry (writing no
+# __pycache__ into the source tree).
 if(TARGET clothsim_python)
   execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy, pytest"
     RESULT_VARIABLE python_test_modules_missing OUTPUT_QUIET ERROR_QUIET)
@@ -69,7 +70,7 @@ if(TARGET clothsim_python)
     add_test(NAME python_module
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
     set_tests_properties(python_module PROPERTIES LABELS core TIMEOUT 600
-      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CLOTHSIM_BINARY=$<TARGET_FILE:clothsim>;CLOTHSIM_SCENE_DIR=${CMAKE_SOURCE_DIR}/scene;OMP_WAIT_POLICY=passive")
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;CLOTHSIM_BINARY=$<TARGET_FILE:clothsim>;CLOTHSIM_SCENE_DIR=${CMAKE_SOURCE_DIR}/scene;OMP_WAIT_POLICY=passive")
   endif()
 endif()
 
