@@ -48,14 +48,14 @@ Simulation::Simulation(Scene scene, int threads) : scene_(std::move(scene)) {
   model_ = build_cloth_model(scene_.cloth);
   state_ = model_.initial_state();
   workspace_ = std::make_unique<StepWorkspace>(model_);
-  workspace_->threads = threads;
+  options_.threads = threads;
 }
 
 Instability Simulation::run(long frames) {
   if (frames < 0) throw Error("frames must be >= 0");
   // the headless runner's loop (cli/headless_runner.cpp): a frame's steps one by one, then the check
   for (long f = 0; f < frames; ++f) {
-    for (int s = 0; s < params_.simulation_steps; ++s) step(model_, colliders_, params_, state_, *workspace_);
+    for (int s = 0; s < params_.simulation_steps; ++s) step(model_, colliders_, params_, state_, *workspace_, options_);
     ++frames_;
     const Instability instability = check_stability(model_, state_);
     if (instability.unstable) return instability;

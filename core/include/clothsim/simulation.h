@@ -22,7 +22,7 @@ ColliderKind parse_collider_kind(const std::string& name);
 
 class Simulation {
  public:
-  // Builds the scene's cloth; threads as StepWorkspace::threads (0: the
+  // Builds the scene's cloth; threads as StepOptions::threads (0: the
   // stepper's choice). Throws ParamError on parameters out of range.
   explicit Simulation(Scene scene, int threads = 0);
 
@@ -42,7 +42,7 @@ class Simulation {
   const SimParams& params() const { return params_; }
   // Validates first: throws ParamError and keeps the old ones on a bad value.
   void set_params(const SimParams& params);
-  int threads() const { return workspace_->threads; }
+  int threads() const { return options_.threads; }
   long frames() const { return frames_; }  // simulated since the start or reset()
 
   // Pins or frees mass i between frames (the viewer's click). Throws Error when i is out of range.
@@ -62,6 +62,7 @@ class Simulation {
   ClothModel model_;
   ClothState state_;
   std::unique_ptr<StepWorkspace> workspace_;
+  StepOptions options_;
   long frames_ = 0;
 };
 
