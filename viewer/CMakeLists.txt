@@ -17,6 +17,8 @@ add_library(clothsim_viewer_logic STATIC
   src/sim_session_input.cpp
   src/light_view.cpp
   src/capture.cpp
+  src/frame_pacer.cpp
+  src/state_history.cpp
 )
 target_include_directories(clothsim_viewer_logic PUBLIC include PRIVATE src)
 target_link_libraries(clothsim_viewer_logic PUBLIC clothsim_core PRIVATE clothsim_options)
@@ -66,4 +68,4 @@ target_include_directories(clothsim_viewer PUBLIC include PRIVATE src /usr/inclu
 target_link_libraries(clothsim_viewer
   PUBLIC clothsim_core
   PRIVATE clothsim_viewer_logic clothsim_options PkgConfig::GLFW3 PkgConfig::EPOXY PkgConfig::IMGUI
-          PkgConfig::STB)
+          PkgConfig::STB nlohmann_json::nlohmann_json)

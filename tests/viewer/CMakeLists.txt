@@ -1,7 +1,8 @@
 # Viewer tests. The unit tests need no window; the window tests run the real
 # binary under xvfb-run with Mesa's software OpenGL and check its screenshots.
 set(VIEWER_UNIT_TESTS camera_test key_script_test mesh_buffers_test sim_session_test picking_test
-  mouse_script_test sim_session_input_test light_view_test capture_test)
+  mouse_script_test sim_session_input_test light_view_test capture_test frame_pacer_test
+  state_history_test)
 foreach(t ${VIEWER_UNIT_TESTS})
   add_executable(viewer_${t} ${t}.cpp)
   target_link_libraries(viewer_${t} PRIVATE clothsim_viewer_logic clothsim_options GTest::gtest_main)

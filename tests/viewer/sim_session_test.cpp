@@ -123,3 +123,88 @@ TEST(SimSession, StatsCoverAWindowOfFrames) {
   EXPECT_GT(st.stage_ms_per_frame.forces, 0);
   EXPECT_GE(st.stage_ms_per_frame.total(), 0.0);
 }
+
+// --- the history (state_history.h) ----------------------------------------------------
+
+namespace {
+// `frames` frames from the scene's start, on one thread.
+ClothState run_straight(const char* name, int frames) {
+  SimSession s(scene(name), std::nullopt, 1);
+  for (int i = 0; i < frames; ++i) EXPECT_TRUE(s.advance_frame());
+  return s.state();
+}
+}  // namespace
+
+TEST(SimSession, ScrubbingBackAndResumingGivesTheBitsOfARunThatNeverWentFurther) {
+  // selfCollision: the step's hints (hash buckets, contacts last step) are in play
+  SimSession s(scene("selfCollision.json"), std::nullopt, 1);
+  ClothState at_25;
+  for (int i = 1; i <= 40; ++i) {
+    ASSERT_TRUE(s.advance_frame());
+    if (i == 25) at_25 = s.state();
+  }
+  ASSERT_TRUE(s.seek(25));
+  EXPECT_EQ(s.simulated_frames(), 25);
+  EXPECT_EQ(s.state(), at_25);
+  EXPECT_EQ(s.history().last_frame(), 40) << "the later frames stay until the simulation resumes";
+  ASSERT_TRUE(s.advance_frame());
+  EXPECT_EQ(s.history().last_frame(), 26) << "resuming drops the later frames";
+  for (int i = 27; i <= 35; ++i) ASSERT_TRUE(s.advance_frame());
+  // every field: positions, last positions, masks, time, step count
+  EXPECT_EQ(s.state(), run_straight("selfCollision.json", 35));
+}
+
+TEST(SimSession, ScrubbingBackBeforeATearBringsTheSpringsBack) {
+  SimSession s(scene("tear.json"), std::nullopt, 1);
+  for (int i = 0; i < 50; ++i) ASSERT_TRUE(s.advance_frame());
+  const int torn_at_50 = s.state().torn_springs;
+  ASSERT_TRUE(s.seek(30));
+  const int torn_at_30 = s.state().torn_springs;
+  EXPECT_LT(torn_at_30, torn_at_50) << "the scene should tear between frames 30 and 50";
+  for (int i = 30; i < 45; ++i) ASSERT_TRUE(s.advance_frame());
+  EXPECT_EQ(s.state(), run_straight("tear.json", 45));
+}
+
+TEST(SimSession, ScrubbingBackUndoesLaterPinsAndDrags) {
+  SimSession s(scene("sphere.json"), std::nullopt, 1);
+  const ColliderRef sphere{ColliderKind::sphere, 0};
+  const Vec3 centre = s.collider_centre(sphere);
+  const int vertex = s.model().index(10, 10);
+  for (int i = 0; i < 3; ++i) s.advance_frame();
+  s.set_pinned(vertex, true);
+  s.move_collider(sphere, Vec3(0.2, 0, 0), true);
+  s.grab(s.model().index(30, 30), Vec3(0, 1, 0));
+  for (int i = 0; i < 3; ++i) s.advance_frame();
+  ASSERT_TRUE(s.seek(2));
+  EXPECT_EQ(s.model().pinned[vertex], 0);
+  EXPECT_EQ(s.model().pinned[s.model().index(30, 30)], 0) << "the held mass is let go, not left pinned";
+  EXPECT_FALSE(s.grabbed());
+  EXPECT_EQ(s.collider_centre(sphere), centre);
+  // and forward again to where the pin and the drag were made: they are back
+  ASSERT_TRUE(s.seek(5));
+  EXPECT_EQ(s.model().pinned[vertex], 1);
+  EXPECT_NEAR((s.collider_centre(sphere) - centre - Vec3(0.2, 0, 0)).norm(), 0, 1e-12);
+}
+
+TEST(SimSession, TheHistoryKeepsTheLastTenSimulatedSeconds) {
+  // 10 frames/s: the ring holds 10 s = 100 frames and the current one
+  const auto path =
+      write_temp("clothsim_viewer_history.json",
+                 R"({"cloth": {"width": 1, "height": 1, "num_width_points": 6, "num_height_points": 6},
+                                   "frames_per_sec": 10, "simulation_steps": 40})");
+  SimSession s(path, std::nullopt, 1);
+  EXPECT_EQ(s.history_capacity(), 101u);
+  EXPECT_EQ(s.history().size(), 1u);  // frame 0
+  for (int i = 0; i < 150; ++i) ASSERT_TRUE(s.advance_frame());
+  EXPECT_EQ(s.history().size(), 101u);
+  EXPECT_EQ(s.history().first_frame(), 50);
+  EXPECT_EQ(s.history().last_frame(), 150);
+  const ClothState now = s.state();
+  EXPECT_FALSE(s.seek(49));
+  EXPECT_EQ(s.state(), now) << "a frame no longer kept changes nothing";
+  EXPECT_TRUE(s.seek(50));
+  EXPECT_NEAR(s.state().time, 5.0, 1e-9);
+  s.restart();
+  EXPECT_EQ(s.history().size(), 1u);
+  EXPECT_EQ(s.history().first_frame(), 0);
+}

@@ -1,5 +1,6 @@
 #include "clothsim_viewer/sim_session.h"
 
+#include <algorithm>
 #include <chrono>
 #include <utility>
 
@@ -8,6 +9,16 @@
 namespace clothsim {
 namespace {
 constexpr double stats_window_seconds = 0.5;
+
+// every collider's motion, in HistoryEntry::motions' order
+template <class Fn>
+void for_each_motion(Colliders& c, Fn fn) {
+  for (auto& s : c.spheres) fn(s.motion);
+  for (auto& s : c.planes) fn(s.motion);
+  for (auto& s : c.boxes) fn(s.motion);
+  for (auto& s : c.capsules) fn(s.motion);
+  for (auto& s : c.meshes) fn(s.motion);
+}
 }  // namespace
 
 SimSession::SimSession(const std::filesystem::path& path, std::optional<std::uint64_t> seed, int threads)
@@ -66,10 +77,48 @@ void SimSession::restart() {
   simulated_frames_ = 0;
   instability_ = Instability{};
   workspace_->profile.reset();
+  workspace_->provot_corrections = 0;
+  std::fill(workspace_->bucket_touched_last_step.begin(), workspace_->bucket_touched_last_step.end(), 0);
+  history_.clear();
+  record_history();
+}
+
+std::size_t SimSession::history_capacity() const {
+  // every entry of one cloth has the same size: the newest stands for all
+  const std::size_t entry = history_.empty() ? 0 : history_.at(history_.last_frame()).bytes();
+  return StateHistory::capacity(entry, scene_.params.frames_per_sec);
+}
+
+void SimSession::record_history() {
+  HistoryEntry& e = history_.push(simulated_frames_, history_capacity());
+  e.state = state_;  // assigned into the recycled entry's arrays: no allocation once the ring is full
+  e.pinned = model_.pinned;
+  if (grabbed_) e.pinned[*grabbed_] = grabbed_was_pinned_ ? 1 : 0;  // held is not pinned
+  e.motions.clear();
+  for_each_motion(scene_.colliders, [&](const Motion& m) { e.motions.push_back(m); });
+  e.bucket_touched_last_step = workspace_->bucket_touched_last_step;
+  e.provot_corrections = workspace_->provot_corrections;
+}
+
+bool SimSession::seek(long frame) {
+  if (!history_.contains(frame)) return false;
+  const HistoryEntry& e = history_.at(frame);
+  grabbed_.reset();  // the mouse lets go: the entry's pins are the ones to keep
+  state_ = e.state;
+  for (int i = 0; i < model_.particle_count; ++i)
+    if (model_.pinned[i] != e.pinned[i]) model_.set_pinned(i, e.pinned[i] != 0);
+  std::size_t k = 0;
+  for_each_motion(scene_.colliders, [&](Motion& m) { m = e.motions[k++]; });
+  workspace_->bucket_touched_last_step = e.bucket_touched_last_step;
+  workspace_->provot_corrections = e.provot_corrections;
+  simulated_frames_ = frame;
+  instability_ = Instability{};  // only stable frames are recorded
+  return true;
 }
 
 bool SimSession::advance_frame() {
   if (instability_.unstable) return false;
+  history_.drop_after(simulated_frames_);  // resuming from a past frame: the later ones go
   const auto start = std::chrono::steady_clock::now();
   const int steps = scene_.params.simulation_steps;
   if (grabbed_) grab_from_ = state_.get(*grabbed_);
@@ -82,7 +131,9 @@ bool SimSession::advance_frame() {
   ++window_sim_frames_;
   ++simulated_frames_;
   instability_ = check_stability(model_, state_);
-  return !instability_.unstable;
+  if (instability_.unstable) return false;
+  record_history();
+  return true;
 }
 
 void SimSession::count_displayed_frame(double wall_seconds) {

@@ -14,6 +14,7 @@
 #include "clothsim/stability.h"
 #include "clothsim/step.h"
 #include "clothsim_viewer/picking.h"
+#include "clothsim_viewer/state_history.h"
 
 namespace clothsim {
 
@@ -37,8 +38,20 @@ class SimSession {
   // Back to the model's initial state (the parameters as edited are kept).
   void restart();
   // Runs params().simulation_steps steps. Returns false (and stops advancing)
-  // once the cloth became unstable; instability() tells why.
+  // once the cloth became unstable; instability() tells why. From a past
+  // frame (after seek()) the later frames are dropped from the history first.
   bool advance_frame();
+
+  // --- the history (state_history.h, docs/viewer.md) ---
+  // The frames kept, newest last: every stable frame since the start, the
+  // oldest dropped past the ring's capacity.
+  const StateHistory& history() const { return history_; }
+  // Puts back the exact state of simulated frame `frame` (pins and collider
+  // drags included; a held mass is let go first). Returns false, changing
+  // nothing, when the history does not hold it. The parameters as edited stay.
+  bool seek(long frame);
+  // The ring's capacity in frames for this cloth and the frames/s now.
+  std::size_t history_capacity() const;
 
   // Call once per displayed frame, with the wall seconds since the last call.
   void count_displayed_frame(double wall_seconds);
@@ -82,6 +95,7 @@ class SimSession {
   void build(Scene scene, const std::filesystem::path& path);
   void hold_grabbed(int step, int steps);  // places the grabbed mass for step `step` of a frame
   Motion& motion_of(const ColliderRef& ref);
+  void record_history();  // the frame just reached, as the newest entry
 
   std::optional<std::uint64_t> seed_;
   int threads_ = 0;
@@ -100,6 +114,7 @@ class SimSession {
   bool grabbed_was_pinned_ = false;
   Vec3 grab_target_{0, 0, 0}, grab_from_{0, 0, 0};
   Vec3 grab_step_{0, 0, 0};  // m, how far the held mass moved per step in the last frame
+  StateHistory history_;
 
   // the stats window being accumulated
   double window_wall_ = 0, window_step_wall_ = 0, window_sim_time_ = 0;
