@@ -47,6 +47,15 @@ int main(int argc, char** argv) {
                  "its --keys; X, Y window pixels. Actions: grab (shift + left press: the cloth vertex or\n"
                  "collider under X, Y), move (the cursor to X, Y), release (FRAME:release), pin (shift +\n"
                  "right click: pin or free the vertex under X, Y)");
+  std::optional<double> quit_after;
+  double speed = 1.0;
+  bool lockstep = false;
+  app.add_option("--quit-after", quit_after, "Viewer: exit (code 0) after this many wall-clock seconds");
+  app.add_option("--speed", speed,
+                 "Viewer: simulated seconds per wall second (default 1; the panel offers 1/8x to 4x)");
+  app.add_flag(
+      "--lockstep", lockstep,
+      "Viewer: one simulated frame per displayed frame (the original's pacing; always so with --frames)");
   app.add_option("--record", record_dir, "Viewer: save every frame as PNG into this directory (and DIR/video.mp4 when ffmpeg is on PATH)");
   try {
     app.parse(argc, argv);
@@ -81,6 +90,10 @@ int main(int argc, char** argv) {
     view.export_every = run.export_every;
     view.force = run.force;
     view.threads = run.threads;
+    view.quit_after = quit_after;
+    view.summary_path = summary_file;
+    view.speed = speed;
+    view.lockstep = lockstep;
     return clothsim::run_viewer(view);
 #else
     std::cerr << "clothsim: this build has no viewer; use --headless\n";

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 using namespace clothsim;
 
@@ -37,6 +38,72 @@ TEST(Camera, FrameTargetsTheBoxCentreFromWhereTheWholeBoxIsInView) {
     widest = std::max({widest, std::abs(clip.x() / clip.w()), std::abs(clip.y() / clip.w())});
   }
   EXPECT_NEAR(widest, 0.9, 1e-9);
+}
+
+namespace {
+// The window pixels (x right, y down) of the box's corners as the camera draws them in its view area.
+std::vector<Eigen::Vector2d> corner_pixels(const OrbitCamera& c, const Vec3& low, const Vec3& high) {
+  const ViewArea& a = c.view_area();
+  const Mat4 to_clip = c.projection_matrix() * c.view_matrix();
+  std::vector<Eigen::Vector2d> out;
+  for (int k = 0; k < 8; ++k) {
+    const Vec3 corner(k & 1 ? high.x() : low.x(), k & 2 ? high.y() : low.y(), k & 4 ? high.z() : low.z());
+    const Eigen::Vector4d clip = to_clip * corner.homogeneous();
+    out.emplace_back((clip.x() / clip.w() + 1) / 2 * a.width, (1 - clip.y() / clip.w()) / 2 * a.height);
+  }
+  return out;
+}
+}  // namespace
+
+TEST(Camera, FrameFitsTheBoxInTheFreePartRightOfThePanel) {
+  // a wide box (2 m by 0.8 m) in a 1024 x 800 window whose left 310 pixels the panel covers
+  const Vec3 low(0, 0, 0), high(2, 0.8, 0.5);
+  const ViewArea area{1024, 800, 310};
+  OrbitCamera c;
+  c.frame(low, high, 2.0, area);
+  // the free part is 714 x 800, centred at x = 667: every corner within 90%
+  // of its half extents (321.3 and 360 pixels) from there, one on that bound
+  double widest = 0;
+  for (const Eigen::Vector2d& p : corner_pixels(c, low, high)) {
+    EXPECT_GT(p.x(), 310.0);
+    EXPECT_LT(p.x(), 1024.0);
+    widest = std::max({widest, std::abs(p.x() - 667.0) / 357.0, std::abs(p.y() - 400.0) / 400.0});
+  }
+  EXPECT_NEAR(widest, 0.9, 1e-9);
+  // the target, on the view axis, is drawn at the free part's centre
+  const Eigen::Vector4d clip = c.projection_matrix() * c.view_matrix() * c.target().homogeneous();
+  EXPECT_NEAR((clip.x() / clip.w() + 1) / 2 * 1024, 667.0, 1e-9);
+  EXPECT_NEAR(clip.y() / clip.w(), 0.0, 1e-12);
+  // with the whole window free the same box is framed nearer (it is the width that binds)
+  OrbitCamera whole;
+  whole.frame(low, high, 2.0, ViewArea{1024, 800, 0});
+  EXPECT_LT(whole.distance(), c.distance());
+}
+
+TEST(Camera, ANewViewAreaReframesOnlyACameraTheUserHasNotMoved) {
+  const Vec3 low(0, 0, 0), high(2, 0.8, 0.5);
+  OrbitCamera c;
+  c.frame(low, high, 2.0, ViewArea{1024, 800, 310});
+  EXPECT_TRUE(c.at_home());
+  // the panel hidden: framed again for the whole window
+  c.set_view_area(ViewArea{1024, 800, 0});
+  OrbitCamera whole;
+  whole.frame(low, high, 2.0, ViewArea{1024, 800, 0});
+  EXPECT_EQ(c.distance(), whole.distance());
+  EXPECT_TRUE(c.at_home());
+  // moved by the user: a resize keeps the view; SPACE then frames for the new size
+  c.rotate(0.4, 0.1);
+  const double azimuth = c.azimuth();
+  c.set_view_area(ViewArea{600, 800, 310});
+  EXPECT_EQ(c.azimuth(), azimuth);
+  EXPECT_FALSE(c.at_home());
+  c.reset();
+  for (const Eigen::Vector2d& p : corner_pixels(c, low, high)) {
+    EXPECT_GT(p.x(), 310.0);
+    EXPECT_LT(p.x(), 600.0);
+    EXPECT_GT(p.y(), 0.0);
+    EXPECT_LT(p.y(), 800.0);
+  }
 }
 
 TEST(Camera, FrameOfASmallBoxStaysAtTheOriginalsStartDistance) {

@@ -42,7 +42,7 @@ TEST(KeyScript, EmptyScriptHasNoPresses) {
 }
 
 TEST(KeyScript, NamesRoundTrip) {
-  for (int a = 0; a <= static_cast<int>(ViewerAction::toggle_recording); ++a) {
+  for (int a = 0; a <= static_cast<int>(ViewerAction::print_view); ++a) {
     const auto action = static_cast<ViewerAction>(a);
     EXPECT_EQ(action_from_name(action_name(action)), action) << action_name(action);
   }

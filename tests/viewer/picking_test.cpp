@@ -51,6 +51,20 @@ TEST(Picking, CentrePixelLooksAtTheTarget) {
   EXPECT_NEAR((r.direction - c.forward()).norm(), 0, 1e-12);
 }
 
+TEST(Picking, RaysFollowTheViewAreaTheSceneIsDrawnIn) {
+  // the panel over the left 310 pixels: the view axis is drawn at x = 667,
+  // and the ray through any pixel passes through the point drawn there
+  OrbitCamera c;
+  c.frame(Vec3(0, 0, 0), Vec3(1, 1, 1), 1.0, ViewArea{1024, 800, 310});
+  EXPECT_NEAR((camera_ray(c, 667, 400).direction - c.forward()).norm(), 0, 1e-12);
+  const Mat4 to_clip = c.projection_matrix() * c.view_matrix();
+  for (const Vec3& p : {Vec3(0.1, 0.9, 0.3), Vec3(0.8, 1.2, -0.2)}) {
+    const Eigen::Vector4d clip = to_clip * p.homogeneous();
+    const double x = (clip.x() / clip.w() + 1) / 2 * 1024, y = (1 - clip.y() / clip.w()) / 2 * 800;
+    EXPECT_NEAR(distance_to_ray(camera_ray(c, x, y), p), 0, 1e-9) << p.transpose();
+  }
+}
+
 TEST(Picking, RayThroughAProjectedPointPassesThroughIt) {
   const OrbitCamera c = framed();
   for (const Vec3& p : {Vec3(0.1, 0.9, 0.3), Vec3(0.8, 1.2, -0.2), Vec3(0.5, 0.2, 0.9)}) {

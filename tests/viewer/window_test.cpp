@@ -276,7 +276,7 @@ TEST(ViewerWindow, EscQuitsWithExitCode0) {
 
 using clothsim::Vec3;
 
-// The camera as the viewer frames a scene when it opens it, and the 1024 x 800 window.
+// The camera as the viewer frames a scene when it opens it with the panel hidden, and the 1024 x 800 window.
 struct SceneView {
   clothsim::Scene scene;
   clothsim::ClothModel model;
@@ -286,8 +286,9 @@ struct SceneView {
       : scene(clothsim::load_scene(::scene(name))),
         model(clothsim::build_cloth_model(scene.cloth)),
         start(model.initial_state()) {
-    const clothsim::Aabb box = clothsim::framing_box(start, scene.colliders);  // as App::show_new_scene
-    camera.frame(box.lo, box.hi, clothsim::cloth_size(model));
+    // as App::show_new_scene, then reframed for the whole window when "0:H" hides the panel
+    const clothsim::Aabb box = clothsim::framing_box(start, scene.colliders);
+    camera.frame(box.lo, box.hi, clothsim::cloth_size(model), clothsim::ViewArea{1024, 800, 0});
   }
   // The pixel where the camera draws p.
   std::pair<int, int> pixel(const Vec3& p) const {

@@ -5,16 +5,25 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <cinttypes>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
+#include "clothsim/atomic_file.h"
 #include "clothsim/errors.h"
 #include "clothsim_viewer/mesh_buffers.h"
 #include "screenshot.h"
 
 namespace clothsim {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
 
 App* app_of(GLFWwindow* w) { return static_cast<App*>(glfwGetWindowUserPointer(w)); }
 
@@ -32,8 +41,14 @@ void drop_callback(GLFWwindow* w, int count, const char** paths) {
 
 App::App(const ViewerOptions& options, std::vector<ScriptedKey> script, std::vector<ScriptedMouse> mouse,
          SimSession& session, Window& window)
-    : options_(options), script_(std::move(script)), session_(session), window_(window),
-      panel_(options.data_dir / "scene"), mouse_script_(std::move(mouse)) {
+    : options_(options),
+      script_(std::move(script)),
+      session_(session),
+      window_(window),
+      panel_(options.data_dir / "scene"),
+      lockstep_(options.lockstep || options.frames.has_value()),
+      mouse_script_(std::move(mouse)) {
+  pacer_.set_speed(options.speed);
   renderer_.emplace(options.data_dir / "shaders", options.data_dir / "textures");
   ffmpeg_ = find_ffmpeg();
   GLFWwindow* w = window_.handle();
@@ -47,9 +62,29 @@ App::App(const ViewerOptions& options, std::vector<ScriptedKey> script, std::vec
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini in the user's directory
-  ImGui::StyleColorsDark();
+  apply_ui_scale(window_.content_scale());
   ImGui_ImplGlfw_InitForOpenGL(w, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
+}
+
+void App::apply_ui_scale(float scale) {
+  // the default font drawn at its size times the scale, not magnified: sharp on a HiDPI screen
+  if (scale == ui_scale_) return;
+  ImGuiIO& io = ImGui::GetIO();
+  io.Fonts->Clear();
+  ImFontConfig font;
+  font.SizePixels = std::round(13.0f * scale);
+  io.Fonts->AddFontDefault(&font);
+  ImGuiStyle& style = ImGui::GetStyle();
+  style = ImGuiStyle();
+  ImGui::StyleColorsDark(&style);
+  style.ScaleAllSizes(scale);
+  if (ui_scale_ != 0) {  // the backend made the old font's texture: make it again
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+  }
+  ui_scale_ = scale;
+  panel_.set_scale(scale);
 }
 
 App::~App() {
@@ -80,6 +115,20 @@ void App::on_key(int key, int action, int) {
     case GLFW_KEY_E: if (!repeat) pending_.push_back(ViewerAction::toggle_obj_export); break;
     case GLFW_KEY_V: if (!repeat) pending_.push_back(ViewerAction::toggle_recording); break;
     case GLFW_KEY_H: if (!repeat) pending_.push_back(ViewerAction::toggle_panel); break;
+    case GLFW_KEY_LEFT:
+      pending_.push_back(ViewerAction::history_back);
+      break;  // hold to keep going
+    case GLFW_KEY_RIGHT:
+      pending_.push_back(ViewerAction::history_forward);
+      break;
+    case GLFW_KEY_MINUS:
+    case GLFW_KEY_KP_SUBTRACT:
+      if (!repeat) pending_.push_back(ViewerAction::slower);
+      break;
+    case GLFW_KEY_EQUAL:
+    case GLFW_KEY_KP_ADD:
+      if (!repeat) pending_.push_back(ViewerAction::faster);
+      break;
     default: break;
   }
 }
@@ -161,6 +210,9 @@ void App::handle(const ScriptedMouse& event) {
     case MouseAction::move: on_cursor(event.x, event.y); break;
     case MouseAction::release: release_button(); break;
     case MouseAction::pin: press(GLFW_MOUSE_BUTTON_RIGHT, GLFW_MOD_SHIFT, event.x, event.y); break;
+    case MouseAction::orbit:
+      press(GLFW_MOUSE_BUTTON_LEFT, 0, event.x, event.y);
+      break;
   }
 }
 
@@ -172,6 +224,7 @@ void App::handle(ViewerAction action) {
     case ViewerAction::restart:
       drag_ = Drag::none;  // restart lets go of what the mouse held
       session_.restart();
+      pacer_.reset();
       reported_instability_ = false;
       break;
     case ViewerAction::quit: window_.request_close(); break;
@@ -206,7 +259,67 @@ void App::handle(ViewerAction action) {
           params.self_collision == SelfCollisionMode::off ? SelfCollisionMode::point : SelfCollisionMode::off;
       break;
     case ViewerAction::print_state: print_state(); break;
+    case ViewerAction::history_back:
+      seek(session_.simulated_frames() - 1);
+      break;
+    case ViewerAction::history_forward:
+      seek(session_.simulated_frames() + 1);
+      break;
+    case ViewerAction::slower:
+      pacer_.change_speed(-1);
+      break;
+    case ViewerAction::faster:
+      pacer_.change_speed(+1);
+      break;
+    case ViewerAction::print_view:
+      print_view();
+      break;
   }
+}
+
+void App::seek(long frame) {
+  // while paused only, as N; the frames after it stay until the simulation resumes
+  if (!paused_ || frame == session_.simulated_frames() || !session_.history().contains(frame)) return;
+  if (drag_ == Drag::vertex || drag_ == Drag::collider) drag_ = Drag::none;  // seek() lets go of them
+  if (obj_export_) stop_obj_export();  // its files would no longer be one sequence
+  session_.seek(frame);
+  reported_instability_ = false;
+}
+
+void App::print_view() const {
+  // one line a script can parse: the window and where the scene is framed in it (window pixels)
+  const ViewArea& a = camera_.view_area();
+  std::printf("view: frame=%ld window=%.0fx%.0f free_left=%.1f at_home=%d\n", frame_, a.width, a.height,
+              a.left, camera_.at_home() ? 1 : 0);
+  std::fflush(stdout);
+}
+
+ViewArea App::view_area() const {
+  int width = 0, height = 0;
+  window_.window_size(width, height);
+  ViewArea a;
+  a.width = std::max(width, 1);
+  a.height = std::max(height, 1);
+  // the panel's strip on the left, when it is shown and open (and leaves something free)
+  if (show_panel_ && !panel_.collapsed()) a.left = std::min<double>(panel_.right_edge(), 0.5 * a.width);
+  return a;
+}
+
+void App::update_view_area() { camera_.set_view_area(view_area()); }
+
+void App::write_summary(double wall_seconds) const {
+  nlohmann::json summary = {
+      {"scene", session_.scene_path().string()},
+      {"pacing", lockstep_ ? "lockstep" : "wall clock"},
+      {"speed", pacer_.speed()},
+      {"simulated_seconds", run_simulated_seconds_},
+      {"wall_seconds", wall_seconds},
+      {"displayed_frames", frame_},
+      {"simulated_frames", run_simulated_frames_},
+      {"realtime_factor", wall_seconds > 0 ? run_simulated_seconds_ / wall_seconds : 0.0},
+      {"dropped_seconds", pacer_.dropped_seconds()},
+  };
+  write_file_atomically(options_.summary_path, summary.dump(2) + "\n");
 }
 
 void App::print_state() const {
@@ -253,7 +366,8 @@ bool App::save(const std::filesystem::path& path, bool announce) {
 void App::show_new_scene() {
   renderer_->set_scene(session_.model(), session_.colliders(), session_.state());
   const Aabb box = framing_box(session_.state(), session_.colliders());
-  camera_.frame(box.lo, box.hi, cloth_size(session_.model()));
+  camera_.frame(box.lo, box.hi, cloth_size(session_.model()), view_area());
+  pacer_.reset();
   apply_scene_look();
   session_.scene_changed = false;
 }
@@ -348,8 +462,12 @@ void App::draw_frame() {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
+  PlaybackStatus playback;
+  playback.paused = paused_;
+  playback.lockstep = lockstep_;
+  playback.speed = pacer_.speed();
   const PanelRequests requests =
-      show_panel_ ? panel_.draw(session_, appearance_, paused_, capture_status()) : PanelRequests{};
+      show_panel_ ? panel_.draw(session_, appearance_, playback, capture_status()) : PanelRequests{};
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
@@ -360,6 +478,55 @@ void App::draw_frame() {
   if (requests.load) pending_load_ = requests.load;
   if (requests.toggle_obj_export) pending_.push_back(ViewerAction::toggle_obj_export);
   if (requests.toggle_recording) pending_.push_back(ViewerAction::toggle_recording);
+  if (requests.seek) seek(*requests.seek);
+  if (requests.speed) pacer_.set_speed(*requests.speed);
+  if (requests.lockstep && !options_.frames) {
+    lockstep_ = *requests.lockstep;
+    pacer_.reset();
+  }
+}
+
+bool App::advance_one(int& exit_code) {
+  if (!session_.advance_frame()) {
+    if (!reported_instability_) {
+      const Instability& u = session_.instability();
+      std::fprintf(stderr, "clothsim: the simulation became unstable at step %" PRIu64 ": %s (press R)\n",
+                   u.step, u.reason.c_str());
+      reported_instability_ = true;
+    }
+    return false;
+  }
+  ++run_simulated_frames_;
+  run_simulated_seconds_ += session_.params().simulation_steps * session_.params().dt();
+  if (obj_export_) {
+    try {
+      obj_export_->after_frame(session_.model(), session_.state());
+    } catch (const Error& e) {
+      report_capture_error(e.what());
+      stop_obj_export();
+      exit_code = 2;
+    }
+  }
+  return true;
+}
+
+void App::simulate(double wall_seconds, int& exit_code) {
+  if (paused_ && !step_requested_) {
+    pacer_.reset();  // a pause is not made up for
+    return;
+  }
+  // N while paused, --frames and lockstep pacing: one frame
+  if (paused_ || lockstep_) {
+    advance_one(exit_code);
+    return;
+  }
+  const SimParams& p = session_.params();
+  const double frame_seconds = p.simulation_steps * p.dt();
+  pacer_.start_display_frame(wall_seconds);
+  const auto start = Clock::now();
+  while (pacer_.frame_due(frame_seconds, seconds_between(start, Clock::now())) && advance_one(exit_code))
+    pacer_.frame_simulated(frame_seconds);
+  pacer_.end_display_frame(frame_seconds, seconds_between(start, Clock::now()));
 }
 
 int App::run() {
@@ -376,13 +543,21 @@ int App::run() {
     start_obj_export(options_.export_dir, options_.export_every, options_.force);
     if (!obj_export_) return 2;
   }
-  auto last = std::chrono::steady_clock::now();
   // the first scene before any key: a scripted "0:4" overrides the scene's mode
   show_new_scene();
+  const auto run_start = Clock::now();
+  auto last = run_start;
 
   for (frame_ = 0; !window_.should_close() && (!scripted || frame_ < total); ++frame_) {
+    const auto now = Clock::now();
+    const double since_last = seconds_between(last, now);
+    if (frame_ > 0) session_.count_displayed_frame(since_last);
+    last = now;
+    if (options_.quit_after && seconds_between(run_start, now) >= *options_.quit_after) break;
+
     // input: typed keys and drops, then this frame's scripted presses
     glfwPollEvents();
+    apply_ui_scale(window_.content_scale());  // the window moved to a screen of another scale
     for (ViewerAction a : script_.take(frame_)) pending_.push_back(a);
     while (!pending_.empty()) {
       const ViewerAction a = pending_.front();
@@ -397,26 +572,9 @@ int App::run() {
       pending_load_.reset();
     }
     if (session_.scene_changed) show_new_scene();
+    update_view_area();  // a resize, the panel shown or hidden: reframed if the camera was not moved
 
-    // simulation: steps/frame steps per displayed frame, unless paused (N steps one frame)
-    if (simulate_any && (!paused_ || step_requested_)) {
-      if (session_.advance_frame()) {
-        if (obj_export_) {
-          try {
-            obj_export_->after_frame(session_.model(), session_.state());
-          } catch (const Error& e) {
-            report_capture_error(e.what());
-            stop_obj_export();
-            exit_code = 2;
-          }
-        }
-      } else if (!reported_instability_) {
-        const Instability& u = session_.instability();
-        std::fprintf(stderr, "clothsim: the simulation became unstable at step %" PRIu64 ": %s (press R)\n",
-                     u.step, u.reason.c_str());
-        reported_instability_ = true;
-      }
-    }
+    if (simulate_any) simulate(since_last, exit_code);
     step_requested_ = false;
 
     draw_frame();
@@ -429,11 +587,8 @@ int App::run() {
     if (scripted && frame_ + 1 == total && !options_.screenshot_path.empty())
       if (!save(options_.screenshot_path, true)) exit_code = 2;
     glfwSwapBuffers(window_.handle());
-
-    const auto now = std::chrono::steady_clock::now();
-    session_.count_displayed_frame(std::chrono::duration<double>(now - last).count());
-    last = now;
   }
+  const double wall = seconds_between(run_start, Clock::now());
   // what was still being captured ends with the run; a scripted run waits for its video
   if (obj_export_) stop_obj_export();
   if (recording_) stop_recording();
@@ -448,6 +603,14 @@ int App::run() {
   if (script_.remaining() > 0)
     std::fprintf(stderr, "clothsim: %zu --keys presses were after the last frame and not used\n",
                  script_.remaining());
+  if (!options_.summary_path.empty()) {
+    try {
+      write_summary(wall);
+    } catch (const Error& e) {
+      std::fprintf(stderr, "clothsim: %s\n", e.what());
+      exit_code = 2;
+    }
+  }
   return exit_code;
 }
 

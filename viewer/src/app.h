@@ -9,8 +9,9 @@
 
 #include "clothsim/obj_sequence.h"
 #include "clothsim_viewer/appearance.h"
-#include "clothsim_viewer/capture.h"
 #include "clothsim_viewer/camera.h"
+#include "clothsim_viewer/capture.h"
+#include "clothsim_viewer/frame_pacer.h"
 #include "clothsim_viewer/key_script.h"
 #include "clothsim_viewer/mouse_script.h"
 #include "clothsim_viewer/picking.h"
@@ -30,8 +31,8 @@ class App {
   App(const App&) = delete;
   App& operator=(const App&) = delete;
 
-  // Runs until ESC, the window closes, or options.frames frames were shown.
-  // Returns the exit code.
+  // Runs until ESC, the window closes, options.frames frames were shown or
+  // options.quit_after seconds passed. Returns the exit code.
   int run();
 
   // input from GLFW (the callbacks forward here)
@@ -55,6 +56,17 @@ class App {
   Vec3 drag_plane_point(double x, double y) const;
   void load(const std::filesystem::path& path);
   void print_state() const;
+  void print_view() const;
+  // this displayed frame's simulated frames: one (paused N, --frames, lockstep) or as the wall clock calls
+  // for
+  void simulate(double wall_seconds, int& exit_code);
+  bool advance_one(int& exit_code);  // one simulated frame, then the OBJ export; false once unstable
+  void seek(long frame);             // to a frame of the history, while paused
+  // the camera's view area: the window, less the panel when it is shown
+  void update_view_area();
+  ViewArea view_area() const;
+  void apply_ui_scale(float scale);  // fonts and sizes for GLFW's content scale
+  void write_summary(double wall_seconds) const;
   void draw_frame();
   bool save(const std::filesystem::path& path, bool announce);
   void show_new_scene();  // buffers, camera framing and the scene's shading
@@ -86,6 +98,11 @@ class App {
 
   std::deque<ViewerAction> pending_;  // typed keys, panel buttons, script presses
   std::optional<std::filesystem::path> pending_load_;
+  FramePacer pacer_;
+  bool lockstep_ = false;          // one simulated frame per displayed frame
+  float ui_scale_ = 0;             // the content scale the fonts were made for
+  long run_simulated_frames_ = 0;  // frames simulated since the window opened (restarts and scrubs included)
+  double run_simulated_seconds_ = 0;
   bool paused_ = false;
   bool show_panel_ = true;
   bool step_requested_ = false;

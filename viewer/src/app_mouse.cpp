@@ -14,9 +14,8 @@ constexpr double pick_radius_pixels = 12.0;  // off the cloth, a vertex this clo
 }
 
 Ray App::ray_at(double x, double y) const {
-  int width = 0, height = 0;
-  glfwGetWindowSize(window_.handle(), &width, &height);
-  return camera_ray(camera_, x, y, width, height);
+  return camera_ray(camera_, x,
+                    y);  // the camera's view area follows the window and the panel (update_view_area)
 }
 
 std::optional<int> App::vertex_at(const Ray& ray) const {

@@ -16,7 +16,7 @@ struct NamedAction {
 };
 
 // The first name of each action is the one action_name() gives.
-constexpr std::array<NamedAction, 25> names = {{
+constexpr std::array<NamedAction, 32> names = {{
     {"P", ViewerAction::toggle_pause},
     {"N", ViewerAction::step_one_frame},
     {"R", ViewerAction::restart},
@@ -42,6 +42,13 @@ constexpr std::array<NamedAction, 25> names = {{
     {"SELFCOLLISION", ViewerAction::toggle_self_collision},
     {"STATE", ViewerAction::print_state},
     {"QUIT", ViewerAction::quit},
+    {"LEFT", ViewerAction::history_back},
+    {"RIGHT", ViewerAction::history_forward},
+    {"-", ViewerAction::slower},
+    {"SLOWER", ViewerAction::slower},
+    {"=", ViewerAction::faster},
+    {"FASTER", ViewerAction::faster},
+    {"VIEW", ViewerAction::print_view},
 }};
 
 std::string_view trim(std::string_view s) {

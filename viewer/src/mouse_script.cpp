@@ -53,7 +53,10 @@ std::vector<ScriptedMouse> parse_mouse_script(std::string_view script) {
     else if (name == "move") e.action = MouseAction::move;
     else if (name == "release") e.action = MouseAction::release;
     else if (name == "pin") e.action = MouseAction::pin;
-    else throw MouseScriptError(quoted + ": unknown action; known actions: grab move release pin");
+    else if (name == "orbit")
+      e.action = MouseAction::orbit;
+    else
+      throw MouseScriptError(quoted + ": unknown action; known actions: grab move release pin orbit");
     const std::size_t want = e.action == MouseAction::release ? 2 : 4;
     if (f.size() != want)
       throw MouseScriptError(quoted + (want == 2 ? ": release takes no position" : ": expected FRAME:ACTION:X:Y"));

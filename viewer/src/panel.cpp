@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <system_error>
 
 #include "clothsim/errors.h"
+#include "clothsim_viewer/frame_pacer.h"
 
 namespace clothsim {
 namespace {
@@ -24,9 +26,6 @@ void wrapped_text(const ImVec4& colour, const std::string& text, float wrap_x = 
   ImGui::PopStyleColor();
 }
 
-// Where long messages wrap: unwrapped, the auto-sized panel grows to fit them.
-float long_message_width() { return ImGui::GetFontSize() * 28.0f; }
-
 }  // namespace
 
 std::vector<std::filesystem::path> list_scene_files(const std::filesystem::path& dir) {
@@ -38,49 +37,112 @@ std::vector<std::filesystem::path> list_scene_files(const std::filesystem::path&
   return out;
 }
 
-PanelRequests Panel::draw(SimSession& session, Appearance& appearance, bool paused, const CaptureStatus& capture) {
+PanelRequests Panel::draw(SimSession& session, Appearance& appearance, const PlaybackStatus& playback,
+                          const CaptureStatus& capture) {
   PanelRequests out;
-  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+  // pinned at the top left, its width fixed: the app frames the scene in the rest (right_edge())
+  const float width = scale_ * base_width;
+  ImGui::SetNextWindowPos(ImVec2(scale_ * margin, scale_ * margin), ImGuiCond_Always);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(width, 0),
+                                      ImVec2(width, ImGui::GetIO().DisplaySize.y - 2 * scale_ * margin));
   ImGui::SetNextWindowBgAlpha(0.85f);
-  if (!ImGui::Begin("Settings", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+  collapsed_ =
+      !ImGui::Begin("Settings", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove);
+  if (collapsed_) {
     ImGui::End();
     return out;
   }
-  ImGui::PushItemWidth(150);
+  // the widgets take what the labels on their right leave
+  ImGui::PushItemWidth(-ImGui::GetFontSize() * 8.5f);
 
   draw_scene_picker(session, out);
+  draw_playback(session, playback, out);
+  draw_history(session, playback, out);
 
-  if (ImGui::Button(paused ? "Resume (P)" : "Pause (P)")) out.toggle_pause = true;
-  ImGui::SameLine();
-  ImGui::BeginDisabled(!paused);
-  if (ImGui::Button("Step (N)")) out.step_one_frame = true;
-  ImGui::EndDisabled();
-  ImGui::SameLine();
-  if (ImGui::Button("Restart (R)")) out.restart = true;
-
-  draw_parameters(session);
-
-  draw_appearance(appearance);
-  draw_capture(capture, out);
-  draw_stats(session, paused);
+  if (ImGui::CollapsingHeader("Parameters", ImGuiTreeNodeFlags_DefaultOpen)) draw_parameters(session);
+  if (ImGui::CollapsingHeader("Wind")) draw_wind(session);
+  if (ImGui::CollapsingHeader("Appearance")) draw_appearance(appearance);
+  if (ImGui::CollapsingHeader("Capture")) draw_capture(capture, out);
+  if (ImGui::CollapsingHeader("Statistics")) draw_stats(session);
   ImGui::PopItemWidth();
   ImGui::End();
   return out;
 }
 
-void Panel::draw_appearance(Appearance& appearance) {
-  ImGui::Separator();
-  ImGui::TextUnformatted("Appearance (docs/shading.md)");
-  // one radio button per mode, labelled with its key (1..7), four on the first row
-  int mode = static_cast<int>(appearance.mode);
-  for (int k = 0; k < shading_mode_count; ++k) {
-    std::string label(shading_mode_name(static_cast<ShadingMode>(k)));
-    label[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(label[0])));
-    label += " (" + std::to_string(k + 1) + ")";
-    if (k % 4 != 0) ImGui::SameLine();
-    ImGui::RadioButton(label.c_str(), &mode, k);
+void Panel::draw_playback(const SimSession& session, const PlaybackStatus& playback, PanelRequests& out) {
+  if (ImGui::Button(playback.paused ? "Resume (P)" : "Pause (P)")) out.toggle_pause = true;
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!playback.paused);
+  if (ImGui::Button("Step (N)")) out.step_one_frame = true;
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Restart (R)")) out.restart = true;
+
+  // speed: the listed factors (- and = step through them)
+  ImGui::BeginDisabled(playback.lockstep);
+  char current[32];
+  std::snprintf(current, sizeof current, "%gx", playback.speed);
+  if (ImGui::BeginCombo("Speed (- =)", current)) {
+    for (double v : FramePacer::speeds) {
+      char label[32];
+      std::snprintf(label, sizeof label, "%gx", v);
+      if (ImGui::Selectable(label, v == playback.speed)) out.speed = v;
+    }
+    ImGui::EndCombo();
   }
-  appearance.mode = static_cast<ShadingMode>(mode);
+  ImGui::EndDisabled();
+  bool lockstep = playback.lockstep;
+  if (ImGui::Checkbox("One frame per display", &lockstep)) out.lockstep = lockstep;
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "the original's pacing: one simulated frame per displayed frame,\n"
+        "so the speed follows the display's refresh rate");
+
+  // how fast it really runs, against real time; amber when slower than asked
+  const FrameStats& s = session.stats();
+  ImGui::Text("%.0f fps, x%.2f of real time%s", s.fps, s.realtime_factor, playback.paused ? " (paused)" : "");
+  if (!playback.paused && !playback.lockstep && s.realtime_factor > 0 &&
+      s.realtime_factor < 0.95 * playback.speed)
+    ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "slowed down: the machine cannot keep up");
+  if (session.instability().unstable)
+    wrapped_text(error_colour, "unstable at step " + std::to_string(session.instability().step) + ": " +
+                                   session.instability().reason +
+                                   " (press R, or pause and go back in the history)");
+}
+
+void Panel::draw_history(const SimSession& session, const PlaybackStatus& playback, PanelRequests& out) {
+  const StateHistory& h = session.history();
+  if (h.empty()) return;
+  // the slider scrubs while paused; resuming from a past frame drops the later ones
+  ImGui::BeginDisabled(!playback.paused);
+  int frame = static_cast<int>(session.simulated_frames());
+  char format[48];  // the slider prints the frame into it
+  std::snprintf(format, sizeof format, "frame %%d, t = %.3f s", session.state().time);
+  if (ImGui::SliderInt("History", &frame, static_cast<int>(h.first_frame()), static_cast<int>(h.last_frame()),
+                       format))
+    out.seek = frame;
+  ImGui::EndDisabled();
+  ImGui::TextDisabled(playback.paused ? "LEFT / RIGHT: a frame back / forward" : "pause (P) to scrub back");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "frames %ld .. %ld kept (%.1f MB); the ring keeps the last %.0f s or %zu MB, whichever is less",
+        h.first_frame(), h.last_frame(), h.bytes() / 1e6, StateHistory::max_seconds,
+        StateHistory::max_bytes >> 20);
+}
+
+void Panel::draw_appearance(Appearance& appearance) {
+  // the modes in a list, each labelled with its key (1..7); docs/shading.md
+  auto label = [](int k) {
+    std::string name(shading_mode_name(static_cast<ShadingMode>(k)));
+    name[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(name[0])));
+    return name + " (" + std::to_string(k + 1) + ")";
+  };
+  const int mode = static_cast<int>(appearance.mode);
+  if (ImGui::BeginCombo("Mode", label(mode).c_str())) {
+    for (int k = 0; k < shading_mode_count; ++k)
+      if (ImGui::Selectable(label(k).c_str(), k == mode)) appearance.mode = static_cast<ShadingMode>(k);
+    ImGui::EndCombo();
+  }
   ImGui::Checkbox("Shadows (O)", &appearance.shadows);
   // only the sliders the chosen mode uses, so the panel stays short
   const bool textured = appearance.mode == ShadingMode::textured || appearance.mode == ShadingMode::bump ||
@@ -94,8 +156,8 @@ void Panel::draw_appearance(Appearance& appearance) {
 }
 
 void Panel::draw_capture(const CaptureStatus& capture, PanelRequests& out) {
-  ImGui::Separator();
-  ImGui::TextUnformatted("Capture (docs/capture.md)");
+  // docs/capture.md
+  ImGui::PushTextWrapPos(0.0f);
   if (ImGui::Button(capture.obj_export ? "Stop OBJ export (E)" : "Export OBJ (E)")) out.toggle_obj_export = true;
   ImGui::SameLine();
   if (ImGui::Button(capture.recording ? "Stop recording (V)" : "Record (V)")) out.toggle_recording = true;
@@ -107,7 +169,6 @@ void Panel::draw_capture(const CaptureStatus& capture, PanelRequests& out) {
     ImGui::TextDisabled("ffmpeg is not on PATH: recordings stay PNG frames");
   else
     ImGui::TextDisabled("a video is made with %s when recording stops", capture.ffmpeg.c_str());
-  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 420.0f);
   if (capture.video && capture.video->state() != VideoEncoder::State::idle) {
     const bool failed = capture.video->state() == VideoEncoder::State::failed;
     ImGui::TextColored(failed ? ImVec4(1.0f, 0.4f, 0.4f, 1.0f) : ImVec4(0.6f, 0.9f, 0.6f, 1.0f), "%s",
@@ -128,7 +189,7 @@ void Panel::draw_scene_picker(const SimSession& session, PanelRequests& out) {
     }
     ImGui::EndCombo();
   }
-  ImGui::TextDisabled("or drop a scene .json onto the window; H hides this panel");
+  ImGui::TextDisabled("or drop a .json here; H hides this panel");
   if (!error_.empty()) {
     wrapped_text(error_colour, "Could not load: " + error_);
     if (ImGui::SmallButton("Dismiss")) error_.clear();
@@ -139,16 +200,12 @@ void Panel::draw_parameters(SimSession& session) {
   SimParams edited = session.params();
   bool changed = false;
 
-  ImGui::Separator();
-  ImGui::TextUnformatted("Spring types");
   changed |= ImGui::Checkbox("Structural", &edited.enable_structural);
   ImGui::SameLine();
   changed |= ImGui::Checkbox("Shearing", &edited.enable_shearing);
   ImGui::SameLine();
   changed |= ImGui::Checkbox("Bending", &edited.enable_bending);
 
-  ImGui::Separator();
-  ImGui::TextUnformatted("Parameters");
   // the original shows density in g/cm^2: 1 kg/m^2 = 0.1 g/cm^2
   double density_g_cm2 = edited.density / 10.0;
   if (ImGui::InputDouble("Density (g/cm^2)", &density_g_cm2, 0.5, 5.0, "%.3f")) {
@@ -167,7 +224,8 @@ void Panel::draw_parameters(SimSession& session) {
     changed = true;
   }
   // 0 = never tears; springs already torn stay torn until restart (docs/tearing.md)
-  changed |= ImGui::InputDouble("Tear at (x rest, 0 off)", &edited.tear_stretch, 0.05, 0.5, "%.3f");
+  changed |= ImGui::InputDouble("Tear at (x rest)", &edited.tear_stretch, 0.05, 0.5, "%.3f");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: never tears");
   // off / point (the assignment's) / robust (no vertex through a triangle): docs/self-collision.md
   int self_collision = static_cast<int>(edited.self_collision);
   if (ImGui::Combo("Self-collision", &self_collision, "off\0point\0robust\0")) {
@@ -175,8 +233,14 @@ void Panel::draw_parameters(SimSession& session) {
     changed = true;
   }
 
-  ImGui::Separator();
-  ImGui::TextUnformatted("Wind (docs/wind.md)");
+  apply_edit(session, edited, changed);
+  draw_stability(session);
+}
+
+void Panel::draw_wind(SimSession& session) {
+  SimParams edited = session.params();
+  bool changed = false;
+  // docs/wind.md
   // direction as an angle around the vertical axis and one above the horizon:
   // always a unit vector, so validate() never refuses it
   Wind& wind = edited.wind;
@@ -199,6 +263,10 @@ void Panel::draw_parameters(SimSession& session) {
   changed |= ImGui::SliderScalar("Turbulence", ImGuiDataType_Double, &wind.turbulence, &turbulence_min,
                                  &turbulence_max, "%.2f");
 
+  apply_edit(session, edited, changed);
+}
+
+void Panel::apply_edit(SimSession& session, const SimParams& edited, bool changed) {
   if (changed) {
     // an invalid value is refused and the last valid parameters stay
     try {
@@ -212,7 +280,6 @@ void Panel::draw_parameters(SimSession& session) {
   if (!param_error_.empty()) {
     wrapped_text(error_colour, "Refused: " + param_error_);
   }
-  draw_stability(session);
 }
 
 void Panel::draw_stability(SimSession& session) {
@@ -221,36 +288,27 @@ void Panel::draw_stability(SimSession& session) {
   const ImVec4 colour = !e.stable()                         ? error_colour
                         : e.load() >= advised_stability_load ? ImVec4(1.0f, 0.75f, 0.3f, 1.0f)
                                                              : ImVec4(0.6f, 0.9f, 0.6f, 1.0f);
-  ImGui::TextColored(colour, "Step stability: fastest mode at %.0f%% of the limit", 100.0 * e.load());
-  if (!e.stable()) wrapped_text(colour, stability_warning(e, session.params()), long_message_width());
+  ImGui::TextColored(colour, "Stability: fastest mode at %.0f%% of limit", 100.0 * e.load());
+  if (!e.stable()) wrapped_text(colour, stability_warning(e, session.params()));
 }
 
-void Panel::draw_stats(const SimSession& session, bool paused) {
+void Panel::draw_stats(const SimSession& session) {
   const FrameStats& s = session.stats();
   const ClothModel& m = session.model();
-  ImGui::Separator();
-  ImGui::Text("%.1f fps, sim %.2f ms/frame, realtime x%.2f%s", s.fps, s.sim_ms_per_frame,
-              s.realtime_factor, paused ? " (paused)" : "");
-  // below 1 the simulation runs slower than real time: say so
-  if (!paused && s.realtime_factor > 0 && s.realtime_factor < 0.95)
-    ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "simulation slower than real time");
-  ImGui::Text("%d masses, %zu springs", m.particle_count, m.spring_count());
-  ImGui::Text("(%zu structural, %zu shearing, %zu bending)", m.spring_count(SpringType::structural),
-              m.spring_count(SpringType::shearing), m.spring_count(SpringType::bending));
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::Text("sim %.2f ms per simulated frame", s.sim_ms_per_frame);
+  ImGui::Text("%d masses, %zu springs (%zu structural, %zu shearing, %zu bending)", m.particle_count,
+              m.spring_count(), m.spring_count(SpringType::structural), m.spring_count(SpringType::shearing),
+              m.spring_count(SpringType::bending));
   if (session.state().torn_springs > 0) ImGui::Text("%d springs torn", session.state().torn_springs);
   const StepProfile& p = s.stage_ms_per_frame;
   if (p.integrate > 0.0)
-    ImGui::Text("ms/frame: forces %.2f, integrate %.2f, self-coll. %.2f,", p.forces, p.integrate,
-                p.self_collision);
+    ImGui::Text("ms per frame: forces %.2f, integrate %.2f, self-collision %.2f, colliders %.2f, provot %.2f",
+                p.forces, p.integrate, p.self_collision, p.colliders, p.provot);
   else  // one pass (step.h, StepProfile)
-    ImGui::Text("ms/frame: forces + integrate %.2f, self-coll. %.2f,", p.forces, p.self_collision);
-  ImGui::Text("          colliders %.2f, provot %.2f", p.colliders, p.provot);
-  ImGui::Text("frame %ld, t = %.3f s", session.simulated_frames(), session.state().time);
-  if (session.instability().unstable)
-    wrapped_text(error_colour,
-                 "unstable at step " + std::to_string(session.instability().step) + ": " +
-                     session.instability().reason + " (press R)",
-                 long_message_width());
+    ImGui::Text("ms per frame: forces + integrate %.2f, self-collision %.2f, colliders %.2f, provot %.2f",
+                p.forces, p.self_collision, p.colliders, p.provot);
+  ImGui::PopTextWrapPos();
 }
 
 }  // namespace clothsim

@@ -35,13 +35,18 @@ std::optional<double> ray_triangle(const Ray& ray, const Vec3& a, const Vec3& b,
 
 }  // namespace
 
-Ray camera_ray(const OrbitCamera& camera, double x, double y, int width, int height) {
+Ray camera_ray(const OrbitCamera& camera, double x, double y, int width, int height, double centre_ndc_x) {
   const double w = std::max(width, 1), h = std::max(height, 1);
-  // normalised device coordinates, then the view's half extents at unit depth
-  const double ndc_x = 2.0 * x / w - 1.0, ndc_y = 1.0 - 2.0 * y / h;
+  // normalised device coordinates from the view axis, then the view's half extents at unit depth
+  const double ndc_x = 2.0 * x / w - 1.0 - centre_ndc_x, ndc_y = 1.0 - 2.0 * y / h;
   const double half_h = std::tan(OrbitCamera::vertical_fov / 2), half_w = half_h * w / h;
   const Vec3 d = camera.forward() + ndc_x * half_w * camera.right() + ndc_y * half_h * camera.up();
   return {camera.position(), d.normalized()};
+}
+
+Ray camera_ray(const OrbitCamera& camera, double x, double y) {
+  const ViewArea& a = camera.view_area();
+  return camera_ray(camera, x, y, static_cast<int>(a.width), static_cast<int>(a.height), a.centre_ndc_x());
 }
 
 std::optional<Vec3> ray_plane_point(const Ray& ray, const Vec3& point, const Vec3& normal) {

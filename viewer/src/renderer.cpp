@@ -241,7 +241,8 @@ void Renderer::update_cloth(const ClothModel& model, const ClothState& state) {
 void Renderer::set_camera(ShaderProgram& program, const OrbitCamera& camera, double aspect) {
   program.use();
   program.set("u_view", to_floats(camera.view_matrix()).data());
-  program.set("u_projection", to_floats(camera.projection_matrix(aspect)).data());
+  program.set("u_projection",
+              to_floats(camera.projection_matrix(aspect, camera.view_area().centre_ndc_x())).data());
   program.set("u_model", identity.data());
 }
 
@@ -321,7 +322,8 @@ void Renderer::draw_sky(const OrbitCamera& camera, double aspect) {
   // the view's rotation only: the sky is infinitely far away
   Mat4 rotation = camera.view_matrix();
   rotation.block<3, 1>(0, 3).setZero();
-  const Mat4 inverse = (camera.projection_matrix(aspect) * rotation).inverse();
+  const Mat4 inverse =
+      (camera.projection_matrix(aspect, camera.view_area().centre_ndc_x()) * rotation).inverse();
   skybox_->use();
   skybox_->set("u_inverse_view_projection", to_floats(inverse).data());
   environment_.bind(environment_unit);

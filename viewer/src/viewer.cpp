@@ -1,6 +1,7 @@
 // run_viewer: checks the options, loads the scene, opens the window, runs the app.
 #include "clothsim_viewer/viewer.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "app.h"
@@ -17,6 +18,9 @@ int run_viewer(const ViewerOptions& options) {
   if (!options.screenshot_path.empty() && !options.frames)
     throw Error("--screenshot needs --frames N (the frame after which it is saved); press S in the window instead");
   if (options.export_every < 1) throw Error("--every must be >= 1");
+  if (options.quit_after && !(*options.quit_after > 0 && std::isfinite(*options.quit_after)))
+    throw Error("--quit-after must be a number of seconds > 0");
+  if (!(options.speed > 0 && std::isfinite(options.speed))) throw Error("--speed must be a number > 0");
   std::vector<ScriptedKey> script = parse_key_script(options.keys);
   std::vector<ScriptedMouse> mouse = parse_mouse_script(options.mouse);
 

@@ -2,6 +2,8 @@
 
 #include <GLFW/glfw3.h>
 
+#include <cmath>
+
 namespace clothsim {
 namespace {
 
@@ -25,6 +27,7 @@ std::unique_ptr<Window> Window::open(int width, int height, const std::string& t
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_SAMPLES, 4);
   glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+  glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // 1024 x 800 stays as large on a HiDPI screen
   GLFWwindow* w = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (!w) {
     error = "cannot open an OpenGL 3.3 window (" + last_glfw_error + ")";
@@ -44,5 +47,12 @@ Window::~Window() {
 bool Window::should_close() const { return glfwWindowShouldClose(window_); }
 void Window::request_close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 void Window::framebuffer_size(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }
+void Window::window_size(int& width, int& height) const { glfwGetWindowSize(window_, &width, &height); }
+
+float Window::content_scale() const {
+  float x = 1, y = 1;
+  glfwGetWindowContentScale(window_, &x, &y);
+  return x > 0 && std::isfinite(x) ? x : 1.0f;
+}
 
 }  // namespace clothsim

@@ -21,6 +21,9 @@ class Window {
   bool should_close() const;
   void request_close();
   void framebuffer_size(int& width, int& height) const;
+  void window_size(int& width, int& height) const;  // in screen coordinates (the cursor's)
+  // GLFW's content scale (1 on an ordinary screen, 2 on many HiDPI ones): how much larger text must be drawn.
+  float content_scale() const;
 
  private:
   explicit Window(GLFWwindow* w) : window_(w) {}

@@ -13,6 +13,19 @@ using Mat4 = Eigen::Matrix4d;
 // frame), then the eye moved to the origin.
 Mat4 look_at_matrix(const Vec3& eye, const Vec3& forward, const Vec3& right, const Vec3& up);
 
+// Where the scene is framed in the window: the part right of `left`, the
+// whole height (the settings panel covers the rest). Window pixels.
+struct ViewArea {
+  double width = 1, height = 1;  // the whole window
+  double left = 0;               // the free part's left edge, 0 <= left < width
+  double free_width() const { return width - left; }
+  double aspect() const { return height > 0 ? width / height : 1.0; }
+  double free_aspect() const { return height > 0 ? free_width() / height : 1.0; }
+  // The free part's centre in normalised device x (-1 .. 1): where the view axis is drawn.
+  double centre_ndc_x() const { return width > 0 ? left / width : 0.0; }
+  bool operator==(const ViewArea&) const = default;
+};
+
 struct CameraLimits {
   double min_distance = 0.1;   // m
   double max_distance = 20.0;  // m
@@ -27,13 +40,20 @@ class OrbitCamera {
   static constexpr double start_elevation = 0.35;  // rad, a little from above
 
   // Frames the box [low, high] (framing_box(): the cloth and the ground it
-  // falls towards): target at its centre, from the start direction far enough
-  // that every corner lies within 90% of the view's half height (and half
-  // width, for a window at least as wide as high), and no nearer than the
-  // original's start (1.8 cloth sizes; its centroid at half height cropped a
-  // cloth draped over a sphere); zoom limits 0.09 .. 18 cloth sizes, as the
-  // original's.
-  void frame(const Vec3& low, const Vec3& high, double cloth_size);
+  // falls towards) in `area`'s free part: target at its centre, from the start
+  // direction far enough that every corner lies within 90% of the free part's
+  // half height and half width, and no nearer than the original's start (1.8
+  // cloth sizes; its centroid at half height cropped a cloth draped over a
+  // sphere); zoom limits 0.09 .. 18 cloth sizes, as the original's. The view
+  // axis is then drawn at the free part's centre (projection_matrix).
+  void frame(const Vec3& low, const Vec3& high, double cloth_size, const ViewArea& area = {});
+  // The free part changed (a resize, the panel shown or hidden): the framing
+  // of the last frame() is redone for `area`, and the camera goes there if it
+  // was still at the old framing (the user had not moved it).
+  void set_view_area(const ViewArea& area);
+  const ViewArea& view_area() const { return area_; }
+  // Whether the camera is where the last framing put it.
+  bool at_home() const;
   // Back to the framing of the last frame() call (SPACE).
   void reset();
 
@@ -61,7 +81,11 @@ class OrbitCamera {
   Vec3 right() const;    // unit, screen right
   Vec3 up() const;       // unit, screen up
   Mat4 view_matrix() const;
-  Mat4 projection_matrix(double aspect) const;  // OpenGL clip space, near/far from the distance
+  // OpenGL clip space, near/far from the distance; the view axis at normalised
+  // device x `centre_ndc_x` (0: the window's centre).
+  Mat4 projection_matrix(double aspect, double centre_ndc_x = 0.0) const;
+  // For the whole window of the view area, the axis at its free part's centre.
+  Mat4 projection_matrix() const { return projection_matrix(area_.aspect(), area_.centre_ndc_x()); }
 
  private:
   Vec3 target_{0, 0, 0};
@@ -69,9 +93,13 @@ class OrbitCamera {
   double azimuth_ = start_azimuth;
   double elevation_ = start_elevation;
   CameraLimits limits_;
-  // The framing reset() returns to.
+  void compute_home();
+  // The framing reset() returns to, and what it was made from.
   Vec3 home_target_{0, 0, 0};
   double home_distance_ = 2.0;
+  Vec3 framed_low_{0, 0, 0}, framed_high_{0, 0, 0};
+  double framed_size_ = 1.0;
+  ViewArea area_;
 };
 
 }  // namespace clothsim

@@ -4,7 +4,8 @@
 // --keys, and X, Y a window pixel (origin top left). Actions, as the controls
 // (docs/viewer.md): grab = shift + left press (the cloth vertex or collider
 // under X, Y), move = the cursor moves to X, Y, release = the left button goes
-// up (no X:Y), pin = shift + right click (pins or frees the vertex under X, Y).
+// up (no X:Y), pin = shift + right click (pins or frees the vertex under X, Y),
+// orbit = a plain left press at X, Y (the moves after it turn the camera).
 #include <cstddef>
 #include <string_view>
 #include <vector>
@@ -13,7 +14,7 @@
 
 namespace clothsim {
 
-enum class MouseAction { grab, move, release, pin };
+enum class MouseAction { grab, move, release, pin, orbit };
 
 struct ScriptedMouse {
   long frame = 0;

@@ -20,8 +20,12 @@ struct Ray {
 };
 
 // The ray from the eye through window pixel (x, y) (origin top left, y down)
-// of a width x height window, for the camera's view and projection.
-Ray camera_ray(const OrbitCamera& camera, double x, double y, int width, int height);
+// of a width x height window, for the camera's view and projection (its axis
+// at normalised device x `centre_ndc_x`, as projection_matrix draws it).
+Ray camera_ray(const OrbitCamera& camera, double x, double y, int width, int height,
+               double centre_ndc_x = 0.0);
+// The same for the camera's own view area (ViewArea: the window and where its free part is).
+Ray camera_ray(const OrbitCamera& camera, double x, double y);
 
 // Where the ray meets the plane through `point` with normal `normal`
 // (nullopt when parallel to it or behind the eye).

@@ -11,7 +11,11 @@ namespace clothsim {
 struct ViewerOptions {
   std::filesystem::path scene_path;  // scene opened first
   std::filesystem::path data_dir;    // holds scene/ (the picker), shaders/ and textures/
-  std::optional<long> frames;        // run this many frames, then exit 0
+  std::optional<long> frames;        // run this many frames (one simulated frame each), then exit 0
+  std::optional<double> quit_after;  // s, wall clock: exit 0 after this long
+  std::string summary_path;  // JSON written at exit: simulated and wall seconds, frames, realtime factor
+  double speed = 1.0;        // simulated seconds per wall second (wall-clock pacing)
+  bool lockstep = false;     // one simulated frame per displayed frame (the original's pacing)
   std::optional<std::uint64_t> seed; // overrides the scene's seed
   std::string screenshot_path;       // PNG saved after the last frame (needs frames)
   std::string keys;                  // scripted key presses "FRAME:KEY,..." (key_script.h)

@@ -29,6 +29,11 @@ enum class ViewerAction : std::uint8_t {
   toggle_shadows,         // O: the shadow map on or off
   toggle_obj_export,      // E: start or stop the OBJ sequence export
   toggle_recording,       // V: start or stop recording PNG frames (and a video when ffmpeg is there)
+  history_back,           // LEFT: one frame back in the history (only while paused)
+  history_forward,        // RIGHT: one frame forward in the history (only while paused)
+  slower,                 // -: half the playback speed (down to 1/8x)
+  faster,                 // =: twice the playback speed (up to 4x)
+  print_view,             // script only: VIEW prints the window and the free part the scene is framed in
 };
 
 // The script name of an action ("P", "ESC", "STRUCTURAL", ...).
