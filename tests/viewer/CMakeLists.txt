@@ -31,3 +31,16 @@ target_compile_definitions(viewer_window_test PRIVATE
 # for the same display number and llvmpipe from fighting over the two cores.
 gtest_discover_tests(viewer_window_test TEST_PREFIX "viewer." DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 60 RESOURCE_LOCK xvfb LABELS viewer)
+
+# Pacing, framing and history in a real window (playback_test.cpp).
+add_executable(viewer_playback_test playback_test.cpp viewer_process.cpp png_image.cpp)
+target_link_libraries(viewer_playback_test PRIVATE clothsim_options GTest::gtest_main PkgConfig::STB
+  nlohmann_json::nlohmann_json)
+add_dependencies(viewer_playback_test clothsim)
+target_compile_definitions(viewer_playback_test PRIVATE
+  CLOTHSIM_BINARY="$<TARGET_FILE:clothsim>"
+  CLOTHSIM_SCENE_DIR="${CMAKE_SOURCE_DIR}/scene"
+  CLOTHSIM_TEST_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/window_test_out"
+  CLOTHSIM_XVFB_RUN="${XVFB_RUN}")
+gtest_discover_tests(viewer_playback_test TEST_PREFIX "viewer." DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 60 RESOURCE_LOCK xvfb LABELS viewer)
