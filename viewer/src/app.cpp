@@ -115,9 +115,9 @@ void App::on_key(int key, int action, int) {
     case GLFW_KEY_E: if (!repeat) pending_.push_back(ViewerAction::toggle_obj_export); break;
     case GLFW_KEY_V: if (!repeat) pending_.push_back(ViewerAction::toggle_recording); break;
     case GLFW_KEY_H: if (!repeat) pending_.push_back(ViewerAction::toggle_panel); break;
-    case GLFW_KEY_LEFT:
+    case GLFW_KEY_LEFT:  // hold to keep going, as N
       pending_.push_back(ViewerAction::history_back);
-      break;  // hold to keep going
+      break;
     case GLFW_KEY_RIGHT:
       pending_.push_back(ViewerAction::history_forward);
       break;
