@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
   app.add_option("--export-obj", export_dir,
                  "Directory for OBJ frames: frame_000000.obj, ... (headless, or the viewer from its start)");
   app.add_option("--every", run.export_every, "Export every K-th frame (default 1)");
-  app.add_option("--summary", summary_file, "Also write the summary as JSON to this file");
+  app.add_option("--summary", summary_file,
+                 "Also write the summary as JSON to this file (the viewer: its pacing, written at exit)");
   app.add_flag("--force", run.force, "Allow writing into an existing, non-empty export directory");
   app.add_option("--threads", run.threads, "Threads for the stepper (default: one below 20,000 masses, all cores above)");
   app.add_option("--screenshot", screenshot, "Viewer: save a PNG after --frames frames, then exit");
