@@ -216,6 +216,28 @@ INSTANTIATE_TEST_SUITE_P(EveryShippedScene, FramingTest, testing::ValuesIn([] {
                          }()),
                          [](const testing::TestParamInfo<std::string>& p) { return p.param; });
 
+TEST(ViewerFraming, SpaceFramesAClothThatSpreadOverTheFloorAsItLies) {
+  REQUIRE_XVFB();
+  // selfCollision falls and folds out past its start's footprint: seen over the
+  // whole window (panel hidden), its framing on opening has it over the bottom
+  // edge at frame 150; SPACE then frames it as it lies
+  const ViewerProcess r = run_viewer_process("-f '" + scene_path("selfCollision") +
+                                             "' --frames 151 --keys '0:H,0:1,150:SPACE,150:VIEW,150:S'");
+  ASSERT_EQ(r.rc, 0) << r.describe();
+  const std::vector<ViewLine> views = view_lines(r);
+  const std::vector<fs::path> shots = screenshots(r);
+  ASSERT_EQ(views.size(), 1u) << r.describe();
+  ASSERT_EQ(shots.size(), 1u) << r.describe();
+  const PngImage img = PngImage::load(shots[0]);
+  const int left = int(views[0].free_left);
+  const PixelBox b = cloth_box(img, left);
+  EXPECT_GT(b.count, 100);
+  EXPECT_GT(b.x0, left + 2);
+  EXPECT_LT(b.x1, img.width - 3);
+  EXPECT_GT(b.y0, 2);
+  EXPECT_LT(b.y1, img.height - 3);
+}
+
 // --- history -----------------------------------------------------------------------------
 
 TEST(ViewerHistory, ScrubbingBackAndResumingGivesTheBitsOfARunThatNeverWentFurther) {

@@ -228,7 +228,9 @@ void App::handle(ViewerAction action) {
       reported_instability_ = false;
       break;
     case ViewerAction::quit: window_.request_close(); break;
-    case ViewerAction::reset_camera: camera_.reset(); break;
+    case ViewerAction::reset_camera:
+      frame_scene();
+      break;
     case ViewerAction::screenshot: ++screenshots_requested_; break;
     case ViewerAction::mode_wireframe: appearance_.mode = ShadingMode::wireframe; break;
     case ViewerAction::mode_normals: appearance_.mode = ShadingMode::normals; break;
@@ -363,10 +365,14 @@ bool App::save(const std::filesystem::path& path, bool announce) {
   return true;
 }
 
-void App::show_new_scene() {
-  renderer_->set_scene(session_.model(), session_.colliders(), session_.state());
+void App::frame_scene() {
   const Aabb box = framing_box(session_.state(), session_.colliders());
   camera_.frame(box.lo, box.hi, cloth_size(session_.model()), view_area());
+}
+
+void App::show_new_scene() {
+  renderer_->set_scene(session_.model(), session_.colliders(), session_.state());
+  frame_scene();
   pacer_.reset();
   apply_scene_look();
   session_.scene_changed = false;

@@ -70,6 +70,8 @@ class App {
   void draw_frame();
   bool save(const std::filesystem::path& path, bool announce);
   void show_new_scene();  // buffers, camera framing and the scene's shading
+  // the camera to the start direction, framing the cloth where it is now, the colliders and the ground
+  void frame_scene();
   void apply_scene_look();
   // capture (docs/capture.md): each reports to the terminal and the panel
   void start_obj_export(const std::filesystem::path& dir, long every, bool force);
