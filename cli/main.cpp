@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
   app.add_option("--export-mdd", mdd_file, "MDD point cache of the cloth's vertices (Blender's Mesh Cache)");
   app.add_option("--every", run.export_every,
                  "Export every K-th frame (default 1): OBJ frames and cache samples");
-  app.add_option("--summary", summary_file, "Also write the summary as JSON to this file");
+  app.add_option("--summary", summary_file,
+                 "Also write the summary as JSON to this file (the viewer: its pacing, written at exit)");
   app.add_flag("--force", run.force, "Allow writing into an existing, non-empty export directory");
   app.add_option("--solver", solver, "Solver: verlet (the assignment's) or xpbd (small steps); overrides the scene")
       ->check(CLI::IsMember({"verlet", "xpbd"}));
@@ -53,6 +54,15 @@ int main(int argc, char** argv) {
                  "its --keys; X, Y window pixels. Actions: grab (shift + left press: the cloth vertex or\n"
                  "collider under X, Y), move (the cursor to X, Y), release (FRAME:release), pin (shift +\n"
                  "right click: pin or free the vertex under X, Y)");
+  std::optional<double> quit_after;
+  double speed = 1.0;
+  bool lockstep = false;
+  app.add_option("--quit-after", quit_after, "Viewer: exit (code 0) after this many wall-clock seconds");
+  app.add_option("--speed", speed,
+                 "Viewer: simulated seconds per wall second (default 1; the panel offers 1/8x to 4x)");
+  app.add_flag(
+      "--lockstep", lockstep,
+      "Viewer: one simulated frame per displayed frame (the original's pacing; always so with --frames)");
   app.add_option("--record", record_dir, "Viewer: save every frame as PNG into this directory (and DIR/video.mp4 when ffmpeg is on PATH)");
   try {
     app.parse(argc, argv);
@@ -93,6 +103,10 @@ int main(int argc, char** argv) {
     view.force = run.force;
     view.threads = run.threads;
     view.solver = run.solver;
+    view.quit_after = quit_after;
+    view.summary_path = summary_file;
+    view.speed = speed;
+    view.lockstep = lockstep;
     return clothsim::run_viewer(view);
 #else
     std::cerr << "clothsim: this build has no viewer; use --headless\n";
