@@ -33,7 +33,6 @@ int main(int argc, char** argv) {
   const PointSelfCollisionReach r = point_self_collision_reach(model, s.params);
   ClothState state = model.initial_state();
   StepWorkspace ws(model);
-  ws.threads = 1;
   long crossings = 0;
   const long total = static_cast<long>(seconds * s.params.frames_per_sec * steps);
   for (long k = 0; k < total; ++k) {

@@ -25,10 +25,9 @@ TEST(Simulation, RunStepsFramesAsTheHeadlessRunnerLoopDoes) {
   const ClothModel model = build_cloth_model(scene.cloth);
   ClothState state = model.initial_state();
   StepWorkspace ws(model);
-  ws.threads = 1;
   for (int f = 0; f < 3; ++f)
     for (int s = 0; s < scene.params.simulation_steps; ++s)
-      step(model, scene.colliders, scene.params, state, ws);
+      step(model, scene.colliders, scene.params, state, ws, {.threads = 1});
   EXPECT_EQ(sim.state(), state);
   EXPECT_EQ(sim.frames(), 3);
   EXPECT_EQ(sim.state().step_count, 90u);

@@ -18,7 +18,8 @@ PointSelfCollisionReach point_self_collision_reach(const ClothModel& model, cons
 }
 
 std::string point_self_collision_warning(const ClothModel& model, const SimParams& params) {
-  if (params.self_collision != SelfCollisionMode::point) return "";
+  // the point test is the verlet solver's; the xpbd solver keeps its own contacts (docs/solvers.md)
+  if (params.self_collision != SelfCollisionMode::point || params.solver != Solver::verlet) return "";
   const PointSelfCollisionReach r = point_self_collision_reach(model, params);
   if (r.holds()) return "";
   char why[256];

@@ -242,7 +242,7 @@ void Panel::draw_parameters(SimSession& session) {
   }
   // the scene's cloth with the point test that cannot hold it: said where the mode is chosen
   if (const std::string w = point_self_collision_warning(session.model(), edited); !w.empty())
-    wrapped_text(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), w, long_message_width());
+    wrapped_text(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), w);
 
   apply_edit(session, edited, changed);
   draw_stability(session);

@@ -81,8 +81,8 @@ void SimSession::restart() {
   simulated_frames_ = 0;
   instability_ = Instability{};
   workspace_->profile.reset();
-  workspace_->provot_corrections = 0;
-  std::fill(workspace_->bucket_touched_last_step.begin(), workspace_->bucket_touched_last_step.end(), 0);
+  workspace_->carried.provot_corrections = 0;
+  std::fill(workspace_->carried.bucket_touched_last_step.begin(), workspace_->carried.bucket_touched_last_step.end(), 0);
   history_.clear();
   record_history();
 }
@@ -100,8 +100,7 @@ void SimSession::record_history() {
   if (grabbed_) e.pinned[*grabbed_] = grabbed_was_pinned_ ? 1 : 0;  // held is not pinned
   e.motions.clear();
   for_each_motion(scene_.colliders, [&](const Motion& m) { e.motions.push_back(m); });
-  e.bucket_touched_last_step = workspace_->bucket_touched_last_step;
-  e.provot_corrections = workspace_->provot_corrections;
+  e.carried = workspace_->carried;
 }
 
 bool SimSession::seek(long frame) {
@@ -113,8 +112,7 @@ bool SimSession::seek(long frame) {
     if (model_.pinned[i] != e.pinned[i]) model_.set_pinned(i, e.pinned[i] != 0);
   std::size_t k = 0;
   for_each_motion(scene_.colliders, [&](Motion& m) { m = e.motions[k++]; });
-  workspace_->bucket_touched_last_step = e.bucket_touched_last_step;
-  workspace_->provot_corrections = e.provot_corrections;
+  workspace_->carried = e.carried;
   simulated_frames_ = frame;
   instability_ = Instability{};  // only stable frames are recorded
   return true;

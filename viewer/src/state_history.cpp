@@ -16,7 +16,7 @@ std::size_t array_bytes(const std::vector<T>& v) {
 
 std::size_t HistoryEntry::bytes() const {
   std::size_t n = sizeof(HistoryEntry) + array_bytes(pinned) + array_bytes(motions) +
-                  array_bytes(bucket_touched_last_step);
+                  array_bytes(carried.bucket_touched_last_step);
   for (int axis = 0; axis < 3; ++axis)
     n += array_bytes(state.position[axis]) + array_bytes(state.last_position[axis]);
   for (const auto& mask : state.spring_alive) n += array_bytes(mask);

@@ -32,7 +32,8 @@ struct PointSelfCollisionReach {
 
 PointSelfCollisionReach point_self_collision_reach(const ClothModel& model, const SimParams& params);
 
-// Empty when the point test holds or is not the mode in use; otherwise one
+// Empty when the point test holds or is not in use (another mode, or the
+// xpbd solver); otherwise one
 // line saying why it cannot hold and the remedies: "self_collision": "robust",
 // or "solver": "xpbd".
 std::string point_self_collision_warning(const ClothModel& model, const SimParams& params);

@@ -78,8 +78,16 @@ void sweep_springs(const XpbdContext& c, StageTeam& team, const xpbd::Constraint
   }
 }
 
-// gravity, wind and inertia: where each mass would go unconstrained
+bool frame_start(const XpbdContext& c) {
+  return c.state.step_count % static_cast<std::uint64_t>(c.params.simulation_steps) == 0;
+}
+
+// gravity, wind and inertia: where each mass would go unconstrained; a
+// frame starts with the neighbour list of its first state, so a frame
+// depends on that state alone (the viewer's history restores no list)
 void predict_stage(const XpbdContext& c, StageTeam& team) {
+  if (c.self_collision && frame_start(c))
+    team.serial([&] { xpbd::build_neighbours(c.model, c.state, c.rule, c.ws.xpbd); });
   if (c.params.wind.enabled()) team.serial([&] { accumulate_wind_forces(c.model, c.params, c.state, c.ws); });
   predict(c, team.share(c.model.particle_count));
   team.end_stage(c.ws.profile.forces, [&] {
@@ -97,15 +105,13 @@ void springs_stage(const XpbdContext& c, StageTeam& team) {
   team.end_stage(c.ws.profile.provot);
 }
 
-// the cloth off itself: the list rebuilt each frame, or sooner when the
+// the cloth off itself, with the frame's list, built again sooner when the
 // masses have moved too far apart for it to hold every contact
 void self_contact_stage(const XpbdContext& c, StageTeam& team) {
   if (!c.self_collision) return;
   team.end_stage(c.ws.profile.self_collision, [&] {
     XpbdWorkspace& xws = c.ws.xpbd;
-    const bool frame_start = c.state.step_count % static_cast<std::uint64_t>(c.params.simulation_steps) == 0;
-    if (frame_start || !xpbd::neighbours_still_valid(c.state, xws, c.rule))
-      xpbd::build_neighbours(c.model, c.state, c.rule, xws);
+    if (!xpbd::neighbours_still_valid(c.state, xws, c.rule)) xpbd::build_neighbours(c.model, c.state, c.rule, xws);
     xpbd::project_contacts(c.model, c.state, xws, c.params.self_friction);
   });
 }

@@ -19,9 +19,10 @@ int main(int argc, char** argv) {
     const clothsim::ClothModel model = clothsim::build_cloth_model(scene.cloth);
     clothsim::ClothState state = model.initial_state();
     clothsim::StepWorkspace workspace(model);
-    workspace.threads = 1;
+    clothsim::StepOptions options;
+    options.threads = 1;
     for (int s = 0; s < scene.params.simulation_steps; ++s)
-      clothsim::step(model, scene.colliders, scene.params, state, workspace);
+      clothsim::step(model, scene.colliders, scene.params, state, workspace, options);
     std::printf("particles=%d steps=%llu state_hash=%llu\n", model.particle_count,
                 static_cast<unsigned long long>(state.step_count),
                 static_cast<unsigned long long>(clothsim::state_hash(state)));

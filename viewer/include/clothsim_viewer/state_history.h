@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "clothsim/cloth_state.h"
+#include "clothsim/step.h"
 #include "clothsim/motion.h"
 
 namespace clothsim {
@@ -20,9 +21,7 @@ struct HistoryEntry {
   ClothState state;
   std::vector<std::uint8_t> pinned;  // ClothModel::pinned, as the user left it (a held mass: its own pin)
   std::vector<Motion> motions;       // spheres, planes, boxes, capsules, meshes, in that order
-  // StepWorkspace's carry-over between steps
-  std::vector<std::uint8_t> bucket_touched_last_step;
-  int provot_corrections = 0;
+  StepCarry carried;  // what the step leaves for the next (StepWorkspace::carried)
 
   std::size_t bytes() const;  // the memory its arrays hold
 };
