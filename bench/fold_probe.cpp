@@ -14,17 +14,19 @@
 int main(int argc, char** argv) {
   using namespace clothsim;
   CLI::App app{"clothsim-fold-probe: does the N x N fold pass through itself?"};
-  int size = 200, threads = 0;
+  int size = 200, threads = 0, substeps = 0;
   double seconds = 2.0;
   std::string solver = "xpbd";
   app.add_option("--size", size, "N of the N x N fold (default 200)");
   app.add_option("--seconds", seconds, "Simulated seconds (default 2)");
+  app.add_option("--steps", substeps, "Steps per frame (default: the solver's)");
   app.add_option("--threads", threads, "Stepper threads (default: the stepper's choice)");
   app.add_option("--solver", solver, "verlet or xpbd (default xpbd)")->check(CLI::IsMember({"verlet", "xpbd"}));
   CLI11_PARSE(app, argc, argv);
 
   Scene scene = bench::scaled_self_collision(size);
   use_solver(scene, *solver_from_name(solver));
+  if (substeps > 0) scene.params.simulation_steps = substeps;
   const ClothModel model = build_cloth_model(scene.cloth);
   ClothState state = model.initial_state();
   StepWorkspace ws(model);
