@@ -24,23 +24,31 @@ void xpbd_distance(Vec3& pa, Vec3& pb, double wa, double wb, double rest_length,
 namespace xpbd {
 namespace {
 
+// One spring's projection for the sweeps, the same operations as
+// xpbd_distance(): the share of (dx, dy, dz), the spring from b to a, by
+// which its ends close in; `live` 0 for a torn spring or one of the other
+// colour. Two pinned ends (n = 0) have shares 0 and move nothing.
+[[gnu::always_inline]] inline double spring_shift(double dx, double dy, double dz, double n, double gain,
+                                                  double rest, double live) {
+  const double l = std::sqrt(dx * dx + dy * dy + dz * dz);
+  const double g = n * gain / (n * gain + 1.0);
+  const double stepped = l - g * (l - rest), limit = 1.1 * rest;
+  const double target = stepped < limit ? stepped : limit;
+  return l > 0.0 ? live * (l - target) / l : 0.0;
+}
+
 // The springs of one colour in slots [begin, end) of a row, whose ends b =
 // a - off lie in another row: no mass appears twice, so each spring reads
 // and writes its own masses (the loop vectorises).
-[[gnu::noinline]] void sweep_across_rows(double* __restrict ax, double* __restrict ay, double* __restrict az, double* __restrict bx,
-                       double* __restrict by, double* __restrict bz, const double* __restrict wa,
-                       const double* __restrict wb, const double* __restrict rest, const float* __restrict alive,
-                       double gain, int len) {
+[[gnu::noinline]] void sweep_across_rows(double* __restrict ax, double* __restrict ay, double* __restrict az,
+                                         double* __restrict bx, double* __restrict by, double* __restrict bz,
+                                         const double* __restrict wa, const double* __restrict wb,
+                                         const double* __restrict rest, const float* __restrict alive, double gain,
+                                         int len) {
   for (int q = 0; q < len; ++q) {
     const double n = wa[q] + wb[q];
     const double dx = ax[q] - bx[q], dy = ay[q] - by[q], dz = az[q] - bz[q];
-    const double l = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const double g = n * gain / (n * gain + 1.0);
-    const double stepped = l - g * (l - rest[q]), limit = 1.1 * rest[q];
-    const double target = stepped < limit ? stepped : limit;
-    // a torn spring (alive 0) moves nothing; two pinned ends have shares 0
-    const double live = alive[q];
-    const double shift = l > 0.0 ? live * (l - target) / l : 0.0;
+    const double shift = spring_shift(dx, dy, dz, n, gain, rest[q], alive[q]);
     const double share_a = n > 1.5 ? 0.5 : wa[q], share_b = n > 1.5 ? 0.5 : wb[q];
     ax[q] -= share_a * shift * dx, ay[q] -= share_a * shift * dy, az[q] -= share_a * shift * dz;
     bx[q] += share_b * shift * dx, by[q] += share_b * shift * dy, bz[q] += share_b * shift * dz;
@@ -63,14 +71,8 @@ template <int step>
     const int b = a - step;
     const double n = w[a] + w[b];
     const double dx = x[a] - x[b], dy = y[a] - y[b], dz = z[a] - z[b];
-    const double l = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const double g = n * gain / (n * gain + 1.0);
-    const double stepped = l - g * (l - rest[a]), limit = 1.1 * rest[a];
-    const double target = stepped < limit ? stepped : limit;
-    // the other colour's springs, and torn ones, move nothing
     const double mine = ((a / step) & 1) == colour;
-    const double live = mine * alive[a];
-    const double shift = l > 0.0 ? live * (l - target) / l : 0.0;
+    const double shift = spring_shift(dx, dy, dz, n, gain, rest[a], mine * alive[a]);
     const double share_a = n > 1.5 ? 0.5 : w[a], share_b = n > 1.5 ? 0.5 : w[b];
     max[a] = -share_a * shift * dx, may[a] = -share_a * shift * dy, maz[a] = -share_a * shift * dz;
     mbx[a] = share_b * shift * dx, mby[a] = share_b * shift * dy, mbz[a] = share_b * shift * dz;
