@@ -99,7 +99,8 @@ int simulation_steps_for_load(const StabilityEstimate& estimate, const SimParams
 }
 
 std::string stability_warning(const StabilityEstimate& estimate, const SimParams& params) {
-  if (estimate.stable()) return {};
+  // the limit is the explicit step's: the xpbd solver has none
+  if (estimate.stable() || params.solver == Solver::xpbd) return {};
   const double load = advised_stability_load;
   char text[512];
   std::snprintf(text, sizeof text,

@@ -406,4 +406,33 @@ TEST_F(HeadlessReliability, FoldThePointTestCannotHoldIsWarnedOfWithTheRemedies)
       << r.err;
 }
 
+TEST_F(HeadlessReliability, TheXpbdSolverTakesTheFoldWithoutTheWarning) {
+  const fs::path scene = work / "fine_fold.json";
+  write_text(
+      scene,
+      R"({"cloth": {"width": 1, "height": 1, "num_width_points": 200, "num_height_points": 200,)"
+      R"( "thickness": 0.002375, "orientation": 1}, "plane": {"point": [0, 0, 0], "normal": [0, 1, 0]}})");
+  const ProcessResult r = clothsim({"--headless", "-f", scene.string(), "--frames", "1", "--solver", "xpbd"}, work);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(r.out);
+  EXPECT_EQ(summary["solver"], "xpbd");
+  EXPECT_EQ(summary["steps"], 10);  // the xpbd solver's substeps: the scene sets none
+  EXPECT_EQ(summary["edges_through_triangles"], 0);
+}
+
+TEST_F(HeadlessReliability, AnUnknownSolverIsRefusedOnTheCommandLineAndInTheScene) {
+  const ProcessResult flag = clothsim({"--headless", "-f", data("small.json").string(), "--solver", "euler"}, work);
+  EXPECT_EQ(flag.exit_code, 2);
+  EXPECT_NE(flag.err.find("--solver"), std::string::npos) << flag.err;
+  const fs::path scene = work / "bad_solver.json";
+  write_text(scene, R"({"solver": "euler", "cloth": {"width": 1, "height": 1, "num_width_points": 4,)"
+                    R"( "num_height_points": 4, "thickness": 0.01, "orientation": 0}})");
+  const ProcessResult key = clothsim({"--headless", "-f", scene.string(), "--frames", "1"}, work);
+  EXPECT_EQ(key.exit_code, 2);
+  EXPECT_EQ(key.err, "clothsim: " + scene.string() + ": solver: expected \"verlet\" or \"xpbd\", got string \"euler\"\n");
+  EXPECT_EQ(key.out, "");
+}
+
 }  // namespace
+

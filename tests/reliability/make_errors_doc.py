@@ -57,6 +57,8 @@ SCENE_CASES = [
     ("Out of range: simulation_steps", "steps.json", scene('"simulation_steps": 1000000')),
     ("Out of range: seed", "seed.json", scene('"seed": -1')),
     ("Out of range: self_collision", "self_collision.json", scene('"self_collision": "sometimes"')),
+    ("Out of range: solver", "solver.json", scene('"solver": "implicit"')),
+    ("Out of range: self_friction", "self_friction.json", scene('"self_friction": 1.5')),
     ("Pinned index outside the grid", "pinned_outside.json", cloth('"pinned": [[0, 0], [4, 0]]')),
     ("Pinned index negative", "pinned_negative.json", cloth('"pinned": [[0, -1]]')),
     ("Pinned entry not a pair", "pinned_triple.json", cloth('"pinned": [[0, 0, 0]]')),

@@ -294,6 +294,10 @@ void Panel::apply_edit(SimSession& session, const SimParams& edited, bool change
 }
 
 void Panel::draw_stability(SimSession& session) {
+  if (session.params().solver == Solver::xpbd) {
+    ImGui::TextDisabled("Step stability: the xpbd solver has no limit");
+    return;
+  }
   const StabilityEstimate e = session.stability();
   // amber from the advised margin: just under the limit the cloth is already near the edge (docs/stability.md)
   const ImVec4 colour = !e.stable()                         ? error_colour

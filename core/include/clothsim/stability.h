@@ -42,7 +42,7 @@ double ks_for_load(const StabilityEstimate& estimate, const SimParams& params, d
 // The smallest steps per frame whose fastest mode uses at most `load` of the limit.
 int simulation_steps_for_load(const StabilityEstimate& estimate, const SimParams& params, double load);
 
-// Empty when stable; otherwise one line saying what is unstable and the two
+// Empty when stable or under the xpbd solver (no limit); otherwise one line saying what is unstable and the two
 // ways out (a softer ks, more steps per frame), each for advised_stability_load.
 std::string stability_warning(const StabilityEstimate& estimate, const SimParams& params);
 
