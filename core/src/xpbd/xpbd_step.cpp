@@ -87,7 +87,7 @@ bool frame_start(const XpbdContext& c) {
 // depends on that state alone (the viewer's history restores no list)
 void predict_stage(const XpbdContext& c, StageTeam& team) {
   if (c.self_collision && frame_start(c))
-    team.serial([&] { xpbd::build_neighbours(c.model, c.state, c.rule, c.ws.xpbd); });
+    team.end_stage(c.ws.profile.self_collision, [&] { xpbd::build_neighbours(c.model, c.state, c.rule, c.ws.xpbd); });
   if (c.params.wind.enabled()) team.serial([&] { accumulate_wind_forces(c.model, c.params, c.state, c.ws); });
   predict(c, team.share(c.model.particle_count));
   team.end_stage(c.ws.profile.forces, [&] {
