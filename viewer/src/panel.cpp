@@ -295,7 +295,7 @@ void Panel::apply_edit(SimSession& session, const SimParams& edited, bool change
 
 void Panel::draw_stability(SimSession& session) {
   if (session.params().solver == Solver::xpbd) {
-    ImGui::TextDisabled("Step stability: the xpbd solver has no limit");
+    ImGui::TextDisabled("Stability: no limit (xpbd)");
     return;
   }
   const StabilityEstimate e = session.stability();
