@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
   app.add_option("--seconds", seconds, "Simulated seconds (default 2)");
   app.add_option("--steps", substeps, "Steps per frame (default: the solver's)");
   app.add_option("--threads", threads, "Stepper threads (default: the stepper's choice)");
-  app.add_option("--solver", solver, "verlet or xpbd (default xpbd)")->check(CLI::IsMember({"verlet", "xpbd"}));
+  app.add_option("--solver", solver, "verlet or xpbd (default xpbd)")
+      ->check(CLI::IsMember({"verlet", "xpbd"}));
   CLI11_PARSE(app, argc, argv);
 
   Scene scene = bench::scaled_self_collision(size);
@@ -44,9 +45,10 @@ int main(int argc, char** argv) {
     frames_through += through > 0;
     stretch = std::max(stretch, max_stretch(model, state));
   }
-  std::printf("%dx%d %s, %d substeps/frame: worst frame %d of %d edges through a triangle (%.3f%%), %d of %d frames "
-              "with any; max stretch %.4f; RTF %.3f (stepping only)\n",
-              size, size, solver.c_str(), scene.params.simulation_steps, worst, edges, 100.0 * worst / edges,
-              frames_through, frames, stretch, state.time / stepping);
+  std::printf(
+      "%dx%d %s, %d substeps/frame: worst frame %d of %d edges through a triangle (%.3f%%), %d of %d frames "
+      "with any; max stretch %.4f; RTF %.3f (stepping only)\n",
+      size, size, solver.c_str(), scene.params.simulation_steps, worst, edges, 100.0 * worst / edges,
+      frames_through, frames, stretch, state.time / stepping);
   return 0;
 }

@@ -2,6 +2,8 @@
 // computation, its colour sweeps against a plain loop, and the physics the
 // issue asks of it (free fall, pins, drapes against the verlet solver, no
 // crossing, every collider) on the shipped scenes.
+#include "clothsim/xpbd.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,7 +15,6 @@
 #include "clothsim/errors.h"
 #include "clothsim/scene.h"
 #include "clothsim/step.h"
-#include "clothsim/xpbd.h"
 #include "expect_vec3.h"
 #include "test_support.h"
 #include "xpbd/distance_constraints.h"
@@ -98,7 +99,8 @@ TEST(XpbdSweeps, EachColourGivesAPlainLoopsBits) {
   const ClothModel model = build_cloth_model(s.cloth);
   ClothState state = model.initial_state();
   for (int i = 0; i < model.particle_count; ++i)  // every spring off its rest length
-    state.set(i, state.get(i) * 1.08 + Vec3(0.003 * std::sin(i), 0.002 * std::cos(3 * i), 0.004 * std::sin(7 * i)));
+    state.set(
+        i, state.get(i) * 1.08 + Vec3(0.003 * std::sin(i), 0.002 * std::cos(3 * i), 0.004 * std::sin(7 * i)));
   state.spring_alive[2][40] = 0.0f;  // one torn spring
   const xpbd::ConstraintGains gains = xpbd::constraint_gains(model, s.params);
   std::vector<double> scratch(xpbd::row_scratch_size(model));
@@ -136,7 +138,8 @@ TEST(XpbdSolver, FreeFallFollowsItsIntegratorsClosedForm) {
   const Vec3 start = run.state.get(77);
   run.frames(90);  // one second
   // the damping is the scene's 0.2% per step of the verlet solver's 30 a frame, over 10 substeps
-  const double keep = std::pow(1.0 - s.params.damping / 100.0, 3.0), h = s.params.dt(), g = s.params.gravity.y();
+  const double keep = std::pow(1.0 - s.params.damping / 100.0, 3.0), h = s.params.dt(),
+               g = s.params.gravity.y();
   double v = 0.0, fall = 0.0;
   for (std::uint64_t k = 0; k < run.state.step_count; ++k) {
     v = keep * v + g * h * h;
@@ -198,7 +201,8 @@ TEST(XpbdSolver, SphereDrapeMatchesTheVerletCentroidAndStaysOutside) {
   // the surface (as in the verlet solver, scenes_end_to_end_test): within 2% of the thickness
   const Sphere& sphere = xpbd.scene.colliders.spheres.at(0);
   for (int i = 0; i < xpbd.model.particle_count; ++i)
-    EXPECT_GE((xpbd.state.get(i) - sphere.origin).norm(), sphere.radius - 0.02 * xpbd.model.thickness) << "mass " << i;
+    EXPECT_GE((xpbd.state.get(i) - sphere.origin).norm(), sphere.radius - 0.02 * xpbd.model.thickness)
+        << "mass " << i;
 }
 
 // The seed's own fold: no edge through a triangle in any frame of 2 s.
@@ -299,7 +303,8 @@ TEST(XpbdScene, AnUnknownSolverNamesTheFileAndKey) {
     pinned2_with(R"("solver": "implicit")", "bad.json");
     FAIL() << "no error";
   } catch (const SceneError& e) {
-    EXPECT_EQ(std::string(e.what()), "bad.json: solver: expected \"verlet\" or \"xpbd\", got string \"implicit\"");
+    EXPECT_EQ(std::string(e.what()),
+              "bad.json: solver: expected \"verlet\" or \"xpbd\", got string \"implicit\"");
   }
   EXPECT_THROW(pinned2_with(R"("solver": 1)"), SceneError);
   EXPECT_THROW(pinned2_with(R"("self_friction": 2)"), SceneError);

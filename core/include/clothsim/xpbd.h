@@ -45,7 +45,7 @@ struct XpbdWorkspace {
   std::vector<std::uint8_t> has_neighbours;  // per mass: in some pair (its prediction is capped)
   Coords built_at;                           // positions when the list was built
   bool built = false;
-  std::uint64_t builds = 0;                  // rebuilds since the workspace was made (a test reads it)
+  std::uint64_t builds = 0;  // rebuilds since the workspace was made (a test reads it)
   // the hash behind the build: masses sorted by cell
   struct Cell {
     std::int64_t x, y, z;

@@ -5,7 +5,8 @@
 
 namespace clothsim {
 
-void xpbd_distance(Vec3& pa, Vec3& pb, double wa, double wb, double rest_length, double gain, bool compliant) {
+void xpbd_distance(Vec3& pa, Vec3& pb, double wa, double wb, double rest_length, double gain,
+                   bool compliant) {
   const double n = wa + wb;
   if (n == 0.0) return;
   const Vec3 d = pa - pb;
@@ -43,8 +44,8 @@ namespace {
 [[gnu::noinline]] void sweep_across_rows(double* __restrict ax, double* __restrict ay, double* __restrict az,
                                          double* __restrict bx, double* __restrict by, double* __restrict bz,
                                          const double* __restrict wa, const double* __restrict wb,
-                                         const double* __restrict rest, const float* __restrict alive, double gain,
-                                         int len) {
+                                         const double* __restrict rest, const float* __restrict alive,
+                                         double gain, int len) {
   for (int q = 0; q < len; ++q) {
     const double n = wa[q] + wb[q];
     const double dx = ax[q] - bx[q], dy = ay[q] - by[q], dz = az[q] - bz[q];
@@ -64,7 +65,8 @@ template <int step>
                                        const double* __restrict w, const double* __restrict rest,
                                        const float* __restrict alive, double gain, int width, int colour,
                                        double* __restrict max, double* __restrict may, double* __restrict maz,
-                                       double* __restrict mbx, double* __restrict mby, double* __restrict mbz) {
+                                       double* __restrict mbx, double* __restrict mby,
+                                       double* __restrict mbz) {
   for (int q = 0; q < step; ++q) max[q] = may[q] = maz[q] = 0.0;
   for (int q = width; q < width + step; ++q) mbx[q] = mby[q] = mbz[q] = 0.0;
   for (int a = step; a < width; ++a) {
@@ -110,8 +112,7 @@ void make_tethers(const ClothModel& model, XpbdWorkspace& ws) {
   ws.tether_start[model.particle_count] = static_cast<int>(ws.tether_pin.size());
 }
 
-void pull_tethers(const ClothModel& model, ClothState& state, const XpbdWorkspace& ws, int begin, int end) {
-  (void)model;
+void pull_tethers(ClothState& state, const XpbdWorkspace& ws, int begin, int end) {
   for (int i = begin; i < end; ++i) {
     for (int k = ws.tether_start[i]; k < ws.tether_start[i + 1]; ++k) {
       const Vec3 pin = state.get(ws.tether_pin[k]), p = state.get(i);
@@ -154,11 +155,11 @@ void sweep_family_colour(const ClothModel& model, const ConstraintGains& gains, 
       double* m[6];
       for (int k = 0; k < 6; ++k) m[k] = scratch + k * (width + 2);
       if (std::abs(fam.dx) == 1)
-        sweep_along_row<1>(x + start, y + start, z + start, w + start, rest + start, alive + start, gain, width,
-                           colour, m[0], m[1], m[2], m[3], m[4], m[5]);
+        sweep_along_row<1>(x + start, y + start, z + start, w + start, rest + start, alive + start, gain,
+                           width, colour, m[0], m[1], m[2], m[3], m[4], m[5]);
       else
-        sweep_along_row<2>(x + start, y + start, z + start, w + start, rest + start, alive + start, gain, width,
-                           colour, m[0], m[1], m[2], m[3], m[4], m[5]);
+        sweep_along_row<2>(x + start, y + start, z + start, w + start, rest + start, alive + start, gain,
+                           width, colour, m[0], m[1], m[2], m[3], m[4], m[5]);
     }
     return;
   }
@@ -174,7 +175,8 @@ void sweep_family_colour(const ClothModel& model, const ConstraintGains& gains, 
   }
 }
 
-void sweep_all_families(const ClothModel& model, const ConstraintGains& gains, ClothState& state, double* scratch) {
+void sweep_all_families(const ClothModel& model, const ConstraintGains& gains, ClothState& state,
+                        double* scratch) {
   for (int f = 0; f < spring_family_count; ++f) {
     const RowSpan rows = family_rows(model, f);
     for (int colour = 0; colour < 2; ++colour)

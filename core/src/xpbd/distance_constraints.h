@@ -39,9 +39,10 @@ RowSpan family_rows(const ClothModel& model, int family);
 inline constexpr int tether_pins_per_mass = 4;
 void make_tethers(const ClothModel& model, XpbdWorkspace& ws);
 // Masses [begin, end) pulled back within their tethers (the pins do not move).
-void pull_tethers(const ClothModel& model, ClothState& state, const XpbdWorkspace& ws, int begin, int end);
+void pull_tethers(ClothState& state, const XpbdWorkspace& ws, int begin, int end);
 
 // Every family, both colours, all rows, on the calling thread.
-void sweep_all_families(const ClothModel& model, const ConstraintGains& gains, ClothState& state, double* scratch);
+void sweep_all_families(const ClothModel& model, const ConstraintGains& gains, ClothState& state,
+                        double* scratch);
 
 }  // namespace clothsim::xpbd

@@ -31,7 +31,6 @@ namespace {
 
 using Cell = XpbdWorkspace::Cell;
 
-
 // Clamped to a million cells either way (NaN too), so the conversion is defined.
 std::int64_t cell_index(double v, double size) {
   const double c = std::floor(v / size);
@@ -46,7 +45,8 @@ Cell cell_of(double x, double y, double z, double size) {
 std::uint64_t pack(const Cell& c) {
   constexpr std::int64_t bias = 1 << 20, mask = (1 << 21) - 1;
   return (static_cast<std::uint64_t>((c.x + bias) & mask) << 42) |
-         (static_cast<std::uint64_t>((c.y + bias) & mask) << 21) | static_cast<std::uint64_t>((c.z + bias) & mask);
+         (static_cast<std::uint64_t>((c.y + bias) & mask) << 21) |
+         static_cast<std::uint64_t>((c.z + bias) & mask);
 }
 
 std::uint32_t bucket_of(const Cell& c, std::uint32_t mask) {
@@ -158,7 +158,8 @@ void project_contacts(const ClothModel& model, ClothState& state, const XpbdWork
   for (std::size_t k = 0; k < pairs; ++k) {
     const int i = ws.pair_i[k], j = ws.pair_j[k];
     Vec3 pi = state.get(i), pj = state.get(j);
-    if (xpbd_contact(pi, pj, state.get_last(i), state.get_last(j), w[i], w[j], ws.pair_distance[k], friction)) {
+    if (xpbd_contact(pi, pj, state.get_last(i), state.get_last(j), w[i], w[j], ws.pair_distance[k],
+                     friction)) {
       state.set(i, pi);
       state.set(j, pj);
     }

@@ -21,8 +21,8 @@ bool neighbours_still_valid(const ClothState& state, const XpbdWorkspace& ws, co
 void build_neighbours(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
                       XpbdWorkspace& ws);
 
-// Every listed pair's contact in list order; `start` holds the positions at
-// the substep's start (state.last_position), for friction.
+// Every listed pair's contact in list order; state.last_position holds the
+// positions at the substep's start, for friction.
 void project_contacts(const ClothModel& model, ClothState& state, const XpbdWorkspace& ws, double friction);
 
 }  // namespace clothsim::xpbd

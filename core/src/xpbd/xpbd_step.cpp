@@ -65,14 +65,14 @@ void predict(const XpbdContext& c, Range r) {
 
 // Every family, colour by colour, each thread its share of the rows.
 void sweep_springs(const XpbdContext& c, StageTeam& team, const xpbd::ConstraintGains& gains) {
-  double* scratch =
-      c.ws.xpbd.row_scratch.data() + static_cast<std::size_t>(xpbd::row_scratch_size(c.model)) * team.thread();
+  double* scratch = c.ws.xpbd.row_scratch.data() +
+                    static_cast<std::size_t>(xpbd::row_scratch_size(c.model)) * team.thread();
   for (int f = 0; f < spring_family_count; ++f) {
     const xpbd::RowSpan rows = xpbd::family_rows(c.model, f);
     const Range mine = team.share(rows.end - rows.begin);
     for (int colour = 0; colour < 2; ++colour) {
-      xpbd::sweep_family_colour(c.model, gains, c.state, f, colour, rows.begin + mine.begin, rows.begin + mine.end,
-                                scratch);
+      xpbd::sweep_family_colour(c.model, gains, c.state, f, colour, rows.begin + mine.begin,
+                                rows.begin + mine.end, scratch);
       team.wait();
     }
   }
@@ -87,7 +87,8 @@ bool frame_start(const XpbdContext& c) {
 // depends on that state alone (the viewer's history restores no list)
 void predict_stage(const XpbdContext& c, StageTeam& team) {
   if (c.self_collision && frame_start(c))
-    team.end_stage(c.ws.profile.self_collision, [&] { xpbd::build_neighbours(c.model, c.state, c.rule, c.ws.xpbd); });
+    team.end_stage(c.ws.profile.self_collision,
+                   [&] { xpbd::build_neighbours(c.model, c.state, c.rule, c.ws.xpbd); });
   if (c.params.wind.enabled()) team.serial([&] { accumulate_wind_forces(c.model, c.params, c.state, c.ws); });
   predict(c, team.share(c.model.particle_count));
   team.end_stage(c.ws.profile.forces, [&] {
@@ -100,7 +101,7 @@ void springs_stage(const XpbdContext& c, StageTeam& team) {
   sweep_springs(c, team, c.gains);
   if (!c.ws.xpbd.tether_pin.empty()) {
     const Range mine = team.share(c.model.particle_count);
-    xpbd::pull_tethers(c.model, c.state, c.ws.xpbd, mine.begin, mine.end);
+    xpbd::pull_tethers(c.state, c.ws.xpbd, mine.begin, mine.end);
   }
   team.end_stage(c.ws.profile.provot);
 }
@@ -111,7 +112,8 @@ void self_contact_stage(const XpbdContext& c, StageTeam& team) {
   if (!c.self_collision) return;
   team.end_stage(c.ws.profile.self_collision, [&] {
     XpbdWorkspace& xws = c.ws.xpbd;
-    if (!xpbd::neighbours_still_valid(c.state, xws, c.rule)) xpbd::build_neighbours(c.model, c.state, c.rule, xws);
+    if (!xpbd::neighbours_still_valid(c.state, xws, c.rule))
+      xpbd::build_neighbours(c.model, c.state, c.rule, xws);
     xpbd::project_contacts(c.model, c.state, xws, c.params.self_friction);
   });
 }
