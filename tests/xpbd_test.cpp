@@ -275,6 +275,22 @@ TEST(XpbdSolver, SameBitsEachRun) {
   EXPECT_EQ(state_hash(a.state), state_hash(b.state));
 }
 
+// The springs are shared by rows, the contacts run on one thread: the
+// thread count changes nothing, on a fold with contacts and with tethers.
+TEST(XpbdSolver, OneTwoAndThreeThreadsGiveTheSameBits) {
+  for (const char* name : {"selfCollision.json", "pinned2.json"}) {
+    std::uint64_t hashes[3];
+    for (int threads = 1; threads <= 3; ++threads) {
+      Sim run(as_xpbd(shipped_scene(name)));
+      run.options.threads = threads;
+      run.frames(45);
+      hashes[threads - 1] = state_hash(run.state);
+    }
+    EXPECT_EQ(hashes[0], hashes[1]) << name;
+    EXPECT_EQ(hashes[0], hashes[2]) << name;
+  }
+}
+
 // pinned2.json's text with `keys` added at the top level
 Scene pinned2_with(const std::string& keys, const std::string& source = "inline.json") {
   std::ifstream in(test::scene_dir() / "pinned2.json");
