@@ -102,7 +102,8 @@ int count_edges_through_triangles(const ClothModel& model, const ClothState& sta
   Bvh bvh;
   bvh.build(boxes);
   int through = 0;
-  for (const auto& [u, v] : mesh_edges(model, state)) {
+  for (const auto& edge : mesh_edges(model, state)) {
+    const int u = edge[0], v = edge[1];  // not a structured binding: clang 14 cannot capture one below
     const Vec3 p = state.get(u), q = state.get(v);
     bool found = false;
     bvh.for_each_overlapping(p.cwiseMin(q), p.cwiseMax(q), [&](int k) {
