@@ -3,20 +3,18 @@
 // user error, one clear line) or 3 (the simulation became unstable), never
 // crash, never write a non-finite number, and never damage what is already there.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
-
-#include <sys/stat.h>
 
 #include "cli_process.h"
 #include "clothsim/scene.h"
@@ -71,7 +69,8 @@ std::string last_line(const std::string& text) {
 bool all_numbers_finite(const nlohmann::json& j) {
   if (j.is_number_float()) return std::isfinite(j.get<double>());
   if (j.is_structured())
-    for (const auto& v : j) if (!all_numbers_finite(v)) return false;
+    for (const auto& v : j)
+      if (!all_numbers_finite(v)) return false;
   return true;
 }
 
@@ -136,7 +135,8 @@ TEST_F(HeadlessReliability, ExplodingSceneExitsWithCode3AndNamesTheStep) {
 
 TEST_F(HeadlessReliability, ExplodingSceneIsForeseenBeforeTheFirstStep) {
   // ks 1e9 at one step per frame: the stability estimate says so up front, with the way out
-  const ProcessResult r = clothsim({"--headless", "-f", data("explode.json").string(), "--frames", "5"}, work);
+  const ProcessResult r =
+      clothsim({"--headless", "-f", data("explode.json").string(), "--frames", "5"}, work);
   const std::string first = r.err.substr(0, r.err.find('\n'));
   EXPECT_EQ(first.rfind("clothsim: warning: " + data("explode.json").string() + ": ", 0), 0u) << r.err;
   EXPECT_NE(first.find("past the explicit step's limit 2.00"), std::string::npos) << first;
@@ -150,7 +150,8 @@ TEST_F(HeadlessReliability, StableSceneGivesNoStabilityWarning) {
 }
 
 TEST_F(HeadlessReliability, ExplodingSceneStdoutSummaryIsValidJson) {
-  const ProcessResult r = clothsim({"--headless", "-f", data("explode.json").string(), "--frames", "50"}, work);
+  const ProcessResult r =
+      clothsim({"--headless", "-f", data("explode.json").string(), "--frames", "50"}, work);
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_FALSE(has_non_finite_token(r.out)) << r.out;
   EXPECT_TRUE(nlohmann::json::accept(r.out)) << r.out;
@@ -165,7 +166,8 @@ TEST_F(HeadlessReliability, ExplosionWithinAFrameGivesAReadableReason) {
   EXPECT_NE(line.find("unstable at step "), std::string::npos) << line;
   EXPECT_LT(line.size(), 300u) << line;
   int digits = 0, longest = 0;
-  for (char c : line) longest = std::max(longest, digits = std::isdigit(static_cast<unsigned char>(c)) ? digits + 1 : 0);
+  for (char c : line)
+    longest = std::max(longest, digits = std::isdigit(static_cast<unsigned char>(c)) ? digits + 1 : 0);
   EXPECT_LE(longest, 12) << line;
   EXPECT_FALSE(has_non_finite_token(line)) << line;
   EXPECT_FALSE(has_non_finite_token(r.out)) << r.out;
@@ -174,7 +176,8 @@ TEST_F(HeadlessReliability, ExplosionWithinAFrameGivesAReadableReason) {
 // --- memory limit -------------------------------------------------------------
 
 TEST_F(HeadlessReliability, GridTooLargeIsRefusedWithTheEstimate) {
-  const ProcessResult r = clothsim({"--headless", "-f", data("grid_too_large.json").string(), "--frames", "1"}, work);
+  const ProcessResult r =
+      clothsim({"--headless", "-f", data("grid_too_large.json").string(), "--frames", "1"}, work);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   // the estimate, in GiB with one decimal, as the library computes it
@@ -190,12 +193,15 @@ TEST_F(HeadlessReliability, GridTooLargeIsRefusedWithTheEstimate) {
 TEST_F(HeadlessReliability, GridOneStepOverTheLimitIsRefused) {
   // the largest square grid whose estimate fits, then one more point per side
   int side = 1;
-  while (clothsim::estimated_memory_bytes(double(side + 1) * (side + 1)) <= clothsim::max_scene_memory_bytes) ++side;
-  EXPECT_GT(clothsim::estimated_memory_bytes(double(side + 1) * (side + 1)), clothsim::max_scene_memory_bytes);
+  while (clothsim::estimated_memory_bytes(double(side + 1) * (side + 1)) <= clothsim::max_scene_memory_bytes)
+    ++side;
+  EXPECT_GT(clothsim::estimated_memory_bytes(double(side + 1) * (side + 1)),
+            clothsim::max_scene_memory_bytes);
   // a grid one row past the limit is refused
   const fs::path scene = work / "over.json";
-  write_text(scene, "{\"cloth\": {\"width\": 1, \"height\": 1, \"num_width_points\": " + std::to_string(side + 1) +
-                        ", \"num_height_points\": " + std::to_string(side + 1) + "}}");
+  write_text(scene,
+             "{\"cloth\": {\"width\": 1, \"height\": 1, \"num_width_points\": " + std::to_string(side + 1) +
+                 ", \"num_height_points\": " + std::to_string(side + 1) + "}}");
   const ProcessResult r = clothsim({"--headless", "-f", scene.string(), "--frames", "0"}, work);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("GiB"), std::string::npos) << r.err;
@@ -258,8 +264,8 @@ TEST_F(HeadlessReliability, ExportUnderARegularFileFailsAndLeavesEarlierFilesInt
 
   // a directory below one of its files cannot exist, even for root
   const fs::path bad = out / "frame_000001.obj" / "sub";
-  r = clothsim({"--headless", "-f", data("small.json").string(), "--frames", "2", "--export-obj", bad.string()},
-               work);
+  r = clothsim(
+      {"--headless", "-f", data("small.json").string(), "--frames", "2", "--export-obj", bad.string()}, work);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   EXPECT_EQ(r.err.rfind("clothsim: cannot write " + bad.string() + ": ", 0), 0u) << r.err;
@@ -270,7 +276,8 @@ TEST_F(HeadlessReliability, ExportPathThatIsARegularFileFails) {
   const fs::path file = work / "not_a_dir";
   write_text(file, "precious\n");
   const ProcessResult r = clothsim(
-      {"--headless", "-f", data("small.json").string(), "--frames", "1", "--export-obj", file.string()}, work);
+      {"--headless", "-f", data("small.json").string(), "--frames", "1", "--export-obj", file.string()},
+      work);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("not a directory"), std::string::npos) << r.err;
   EXPECT_EQ(read_text(file), "precious\n");
@@ -300,7 +307,8 @@ TEST_F(HeadlessReliability, SummaryOverAnExistingFileIsReplacedWhole) {
   const fs::path summary = work / "summary.json";
   write_text(summary, "old\n");
   const ProcessResult r = clothsim(
-      {"--headless", "-f", data("small.json").string(), "--frames", "2", "--summary", summary.string()}, work);
+      {"--headless", "-f", data("small.json").string(), "--frames", "2", "--summary", summary.string()},
+      work);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json s = nlohmann::json::parse(read_text(summary));
   EXPECT_EQ(s["frames"], 2);
@@ -322,7 +330,8 @@ TEST_F(HeadlessReliability, HostileSceneFilesNeverCrashTheBinary) {
     const ProcessResult r = clothsim({"--headless", "-f", in.string(), "--frames", "2"}, work);
     EXPECT_FALSE(r.signalled) << in << ": killed by signal " << r.exit_code - 128;
     EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 2 || r.exit_code == 3)
-        << in << ": exit " << r.exit_code << "\n" << r.err;
+        << in << ": exit " << r.exit_code << "\n"
+        << r.err;
     if (r.exit_code == 2) {
       EXPECT_EQ(count_lines(r.err), 1) << in << ": " << r.err;
       EXPECT_EQ(r.err.rfind("clothsim: " + in.string() + ": ", 0), 0u) << in << ": " << r.err;
@@ -373,7 +382,8 @@ TEST_F(HeadlessReliability, MeshObjThatIsNotARegularFileIsAnErrorAtOnce) {
            {"/dev/zero", "/dev/zero" + not_regular},
            {"pipe.obj", (work / "pipe.obj").string() + not_regular},
            {"meshes.obj", (work / "meshes.obj").string() + ": is a directory, not an OBJ file\n"}}) {
-    const std::string cloth = R"("cloth": {"width": 1, "height": 1, "num_width_points": 4, "num_height_points": 3})";
+    const std::string cloth =
+        R"("cloth": {"width": 1, "height": 1, "num_width_points": 4, "num_height_points": 3})";
     write_text(scene, "{" + cloth + R"(, "mesh": {"obj": ")" + obj + "\"}}");
     const ProcessResult r = clothsim({"--headless", "-f", scene.string(), "--frames", "1"}, work);
     EXPECT_EQ(r.exit_code, 2) << obj;
@@ -390,12 +400,18 @@ TEST_F(HeadlessReliability, MeshObjThatIsNotARegularFileIsAnErrorAtOnce) {
 }
 
 // The 200 x 200 fold: its 2 thickness covers the cells but stops only slow approaches.
-TEST_F(HeadlessReliability, FoldThePointTestCannotHoldIsWarnedOfWithTheRemedies) {
-  const fs::path scene = work / "fine_fold.json";
+// The seed's selfCollision scaled to 200 x 200 (thickness 0.0095 x 50 / 200), written into `dir`.
+fs::path write_fine_fold(const fs::path& dir) {
+  const fs::path scene = dir / "fine_fold.json";
   write_text(
       scene,
       R"({"cloth": {"width": 1, "height": 1, "num_width_points": 200, "num_height_points": 200,)"
       R"( "thickness": 0.002375, "orientation": 1}, "plane": {"point": [0, 0, 0], "normal": [0, 1, 0]}})");
+  return scene;
+}
+
+TEST_F(HeadlessReliability, FoldThePointTestCannotHoldIsWarnedOfWithTheRemedies) {
+  const fs::path scene = write_fine_fold(work);
   const ProcessResult r = clothsim({"--headless", "-f", scene.string(), "--frames", "0"}, work);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("clothsim: warning: " + scene.string() +
@@ -407,12 +423,9 @@ TEST_F(HeadlessReliability, FoldThePointTestCannotHoldIsWarnedOfWithTheRemedies)
 }
 
 TEST_F(HeadlessReliability, TheXpbdSolverTakesTheFoldWithoutTheWarning) {
-  const fs::path scene = work / "fine_fold.json";
-  write_text(
-      scene,
-      R"({"cloth": {"width": 1, "height": 1, "num_width_points": 200, "num_height_points": 200,)"
-      R"( "thickness": 0.002375, "orientation": 1}, "plane": {"point": [0, 0, 0], "normal": [0, 1, 0]}})");
-  const ProcessResult r = clothsim({"--headless", "-f", scene.string(), "--frames", "1", "--solver", "xpbd"}, work);
+  const fs::path scene = write_fine_fold(work);
+  const ProcessResult r =
+      clothsim({"--headless", "-f", scene.string(), "--frames", "1", "--solver", "xpbd"}, work);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
   const nlohmann::json summary = nlohmann::json::parse(r.out);
@@ -422,7 +435,8 @@ TEST_F(HeadlessReliability, TheXpbdSolverTakesTheFoldWithoutTheWarning) {
 }
 
 TEST_F(HeadlessReliability, AnUnknownSolverIsRefusedOnTheCommandLineAndInTheScene) {
-  const ProcessResult flag = clothsim({"--headless", "-f", data("small.json").string(), "--solver", "euler"}, work);
+  const ProcessResult flag =
+      clothsim({"--headless", "-f", data("small.json").string(), "--solver", "euler"}, work);
   EXPECT_EQ(flag.exit_code, 2);
   EXPECT_NE(flag.err.find("--solver"), std::string::npos) << flag.err;
   const fs::path scene = work / "bad_solver.json";
@@ -430,9 +444,9 @@ TEST_F(HeadlessReliability, AnUnknownSolverIsRefusedOnTheCommandLineAndInTheScen
                     R"( "num_height_points": 4, "thickness": 0.01, "orientation": 0}})");
   const ProcessResult key = clothsim({"--headless", "-f", scene.string(), "--frames", "1"}, work);
   EXPECT_EQ(key.exit_code, 2);
-  EXPECT_EQ(key.err, "clothsim: " + scene.string() + ": solver: expected \"verlet\" or \"xpbd\", got string \"euler\"\n");
+  EXPECT_EQ(key.err, "clothsim: " + scene.string() +
+                         ": solver: expected \"verlet\" or \"xpbd\", got string \"euler\"\n");
   EXPECT_EQ(key.out, "");
 }
 
 }  // namespace
-
