@@ -11,7 +11,7 @@ endif()
 option(CLOTHSIM_BUILD_VIEWER "Build the OpenGL viewer (needs GLFW, ImGui, libepoxy)" ON)
 option(CLOTHSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CLOTHSIM_BUILD_BENCH "Build the benchmarks" ON)
-option(CLOTHSIM_NATIVE "Compile for this machine's CPU (-march=native) when the compiler supports it" ON)
+option(CLOTHSIM_NATIVE "Compile everything for this machine's CPU (-march=native): the binary then runs only on such CPUs; the default build picks its SIMD target at run time (core/src/simd_target.h)" OFF)
 option(CLOTHSIM_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 include(CheckCXXCompilerFlag)

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bench_scenes.h"
+#include "clothsim/simd.h"
 #include "clothsim/stability.h"
 #include "clothsim/step.h"
 
@@ -61,15 +62,17 @@ nlohmann::json measure(const Row& row, int threads, int repeats, double chunk_se
           {"stability_load", estimate_stability(model, p).load()},
           {"self_collision", p.self_collision != SelfCollisionMode::off},
           {"threads", threads},
+          {"simd", simd_target()},
           {"steps_per_second", median},
           {"steps_per_second_min", rates.front()},
           {"steps_per_second_max", rates.back()},
           {"realtime_factor", median / steps_per_second},
-          {"stage_ms", {{"forces", ms(prof.forces)},
-                        {"integrate", ms(prof.integrate)},
-                        {"self_collision", ms(prof.self_collision)},
-                        {"colliders", ms(prof.colliders)},
-                        {"provot", ms(prof.provot)}}},
+          {"stage_ms",
+           {{"forces", ms(prof.forces)},
+            {"integrate", ms(prof.integrate)},
+            {"self_collision", ms(prof.self_collision)},
+            {"colliders", ms(prof.colliders)},
+            {"provot", ms(prof.provot)}}},
           {"peak_rss_mb", peak_rss_mb()}};
 }
 
@@ -112,6 +115,12 @@ int main(int argc, char** argv) {
     }
 
   nlohmann::json results = nlohmann::json::array();
+  try {
+    std::printf("simd target: %s\n", simd_target().c_str());
+  } catch (const SimdTargetError& e) {
+    std::fprintf(stderr, "clothsim-bench: %s\n", e.what());
+    return 2;
+  }
   std::printf("%-36s %7s %12s %8s  %s\n", "row", "threads", "steps/s", "RTF",
               "ms/step: forces integrate self-coll colliders provot | peak MB");
   for (const Row& row : rows) {

@@ -1,18 +1,18 @@
 #include "headless_runner.h"
 
 #include <chrono>
-#include <optional>
 #include <cmath>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "clothsim/atomic_file.h"
 #include "clothsim/cloth_metrics.h"
 #include "clothsim/errors.h"
 #include "clothsim/obj_sequence.h"
 #include "clothsim/scene.h"
+#include "clothsim/simd.h"
 #include "clothsim/stability.h"
 #include "clothsim/step.h"
 #include "clothsim/tearing.h"
@@ -110,6 +110,7 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
       {"torn_springs", state.torn_springs},
       {"intact_triangles", intact_triangle_count(model, state)},
       {"finite", finite},
+      {"simd", simd_target()},
   };
   // Non-finite numbers have no JSON form; an unstable run reports null there.
   if (finite) {

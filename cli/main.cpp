@@ -7,6 +7,7 @@
 #include <string>
 
 #include "clothsim/errors.h"
+#include "clothsim/simd.h"
 #include "data_paths.h"
 #include "headless_runner.h"
 #ifdef CLOTHSIM_HAS_VIEWER
@@ -55,6 +56,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    clothsim::simd_target();  // a bad CLOTHSIM_SIMD stops here, before any work
     const std::filesystem::path scene =
         scene_file.empty() ? clothsim::default_scene_path() : std::filesystem::path(scene_file);
     if (headless) {

@@ -2,7 +2,7 @@
 
 #include "step_formulas.h"
 
-namespace clothsim {
+CLOTHSIM_SIMD_BEGIN
 
 bool carries_row_springs(const ClothModel& model) {
   return model.spring_families[0].offset == 1 && model.spring_families[4].offset == 2;
@@ -117,4 +117,4 @@ void forces_verlet_twice(const FusedInputs& in, int begin, int end) {
     twice<false>(in, begin, end);
 }
 
-}  // namespace clothsim
+CLOTHSIM_SIMD_END

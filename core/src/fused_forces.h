@@ -6,8 +6,9 @@
 #include <cstddef>
 
 #include "clothsim/cloth_model.h"
+#include "simd_target.h"
 
-namespace clothsim {
+CLOTHSIM_SIMD_BEGIN
 
 struct FusedInputs {
   const double *x, *y, *z;                 // positions now
@@ -36,4 +37,4 @@ void forces_verlet_carried(const FusedInputs& in, int begin, int end);
 // Masses [begin, end), any number: each spring computed at both its ends.
 void forces_verlet_twice(const FusedInputs& in, int begin, int end);
 
-}  // namespace clothsim
+CLOTHSIM_SIMD_END

@@ -8,11 +8,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#if defined(__AVX512F__)
-#include <immintrin.h>
-#endif
 
-namespace clothsim {
+#include "simd_target.h"
+
+CLOTHSIM_SIMD_BEGIN
 
 using Lanes = double __attribute__((vector_size(8 * sizeof(double))));
 using LaneBits = std::int64_t __attribute__((vector_size(8 * sizeof(double))));
@@ -34,7 +33,7 @@ inline void store_lanes(T* p, const Vector& v) {
 // others are neither read nor written (so a vector may end past an array, or
 // run into slots another thread owns). Read lanes outside the mask are 0.
 inline Lanes masked_load(const double* p, unsigned mask) {
-#if defined(__AVX512F__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   const __m512d r = _mm512_maskz_loadu_pd(static_cast<__mmask8>(mask), p);
   return reinterpret_cast<const Lanes&>(r);
 #else
@@ -46,7 +45,7 @@ inline Lanes masked_load(const double* p, unsigned mask) {
 }
 
 inline void masked_store(double* p, unsigned mask, const Lanes& v) {
-#if defined(__AVX512F__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   _mm512_mask_storeu_pd(p, static_cast<__mmask8>(mask), reinterpret_cast<const __m512d&>(v));
 #else
   for (int l = 0; l < lane_count; ++l)
@@ -59,7 +58,7 @@ inline void masked_store(double* p, unsigned mask, const Lanes& v) {
 // loop's rounding, to the bit (x + -0.0 is x, +0.0 and -0.0 included), with
 // as many additions as lanes set. A vector of contacts mostly has one or two (200x200 fold: 91%).
 inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
-#if defined(__AVX512F__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   // the set lanes packed to the front, -0.0 behind them
   const __m512d packed = _mm512_mask_compress_pd(_mm512_set1_pd(-0.0), static_cast<__mmask8>(mask),
                                                  reinterpret_cast<const __m512d&>(v));
@@ -77,7 +76,7 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
 // Bit l set where lane l is set (all ones): a comparison's lanes as a mask.
 // One instruction with AVX-512DQ; GCC extracts the lanes one by one otherwise.
 [[gnu::always_inline]] inline unsigned lane_mask(const LaneBits& v) {
-#if defined(__AVX512DQ__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   return _mm512_movepi64_mask(reinterpret_cast<__m512i>(v));
 #else
   unsigned bits = 0;
@@ -88,7 +87,7 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
 
 // Bit l set where v[l] < limit and bit l of `within` is set.
 [[gnu::always_inline]] inline unsigned lanes_below(const Lanes& v, double limit, unsigned within) {
-#if defined(__AVX512F__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   // straight into a mask register (through LaneBits GCC ran each comparison
   // into a vector and back)
   return _mm512_mask_cmp_pd_mask(static_cast<__mmask8>(within), reinterpret_cast<const __m512d&>(v),
@@ -100,7 +99,7 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
 
 // Bit l set where a[l] < b[l] (false with a NaN) and bit l of `within` is set.
 [[gnu::always_inline]] inline unsigned lanes_less(const Lanes& a, const Lanes& b, unsigned within) {
-#if defined(__AVX512F__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   return _mm512_mask_cmp_pd_mask(static_cast<__mmask8>(within), reinterpret_cast<const __m512d&>(a),
                                  reinterpret_cast<const __m512d&>(b), _CMP_LT_OQ);
 #else
@@ -110,7 +109,7 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
 
 // Bit l set where v[l] != 0.0 (NaN included) and bit l of `within` is set.
 [[gnu::always_inline]] inline unsigned lanes_nonzero(const Lanes& v, unsigned within) {
-#if defined(__AVX512F__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   return _mm512_mask_cmp_pd_mask(static_cast<__mmask8>(within), reinterpret_cast<const __m512d&>(v),
                                  _mm512_setzero_pd(), _CMP_NEQ_UQ);
 #else
@@ -120,7 +119,7 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
 
 // Bit l set where v[l] == value and bit l of `within` is set.
 [[gnu::always_inline]] inline unsigned lanes_equal(const LaneBits& v, std::int64_t value, unsigned within) {
-#if defined(__AVX512F__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   return _mm512_mask_cmpeq_epi64_mask(static_cast<__mmask8>(within), reinterpret_cast<const __m512i&>(v),
                                       _mm512_set1_epi64(value));
 #else
@@ -133,7 +132,7 @@ inline unsigned lanes_before(int count) { return count >= lane_count ? 0xffu : (
 
 // a[l] where bit l of `mask` is set, b[l] elsewhere.
 [[gnu::always_inline]] inline Lanes lanes_where(unsigned mask, const Lanes& a, const Lanes& b) {
-#if defined(__AVX512F__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   const __m512d r = _mm512_mask_blend_pd(static_cast<__mmask8>(mask), reinterpret_cast<const __m512d&>(b),
                                          reinterpret_cast<const __m512d&>(a));
   return reinterpret_cast<const Lanes&>(r);
@@ -148,7 +147,7 @@ inline double square_root(double v) { return std::sqrt(v); }
 
 // Lane by lane, correctly rounded as std::sqrt.
 inline Lanes square_root(const Lanes& v) {
-#if defined(__AVX512F__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   // (the maskz form: GCC 12 warns of _mm512_sqrt_pd's undefined pass-through)
   const __m512d r = _mm512_maskz_sqrt_pd(0xff, reinterpret_cast<const __m512d&>(v));
   return reinterpret_cast<const Lanes&>(r);
@@ -162,7 +161,7 @@ inline Lanes square_root(const Lanes& v) {
 // Lanes first .. 7 of a, then lanes 0 .. first - 1 of b (0 <= first < 8):
 // eight consecutive values of two consecutive vectors.
 inline Lanes joined_lanes(const Lanes& a, const Lanes& b, int first) {
-#if defined(__AVX512F__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   const __m512i index = _mm512_add_epi64(_mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0), _mm512_set1_epi64(first));
   const __m512d r = _mm512_permutex2var_pd(reinterpret_cast<const __m512d&>(a), index, reinterpret_cast<const __m512d&>(b));
   return reinterpret_cast<const Lanes&>(r);
@@ -173,4 +172,4 @@ inline Lanes joined_lanes(const Lanes& a, const Lanes& b, int first) {
 #endif
 }
 
-}  // namespace clothsim
+CLOTHSIM_SIMD_END

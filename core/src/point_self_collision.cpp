@@ -8,7 +8,7 @@
 
 #include "lanes.h"
 
-namespace clothsim {
+CLOTHSIM_SIMD_BEGIN
 namespace {
 
 // The push on i from j, in contact, is (pi - pj) times this: what brings
@@ -276,4 +276,4 @@ Vec3 self_collision_push(const Vec3& pi, const Vec3& pj, double thickness) {
   return d * push_scale(d.squaredNorm(), 2.0 * thickness);
 }
 
-}  // namespace clothsim
+CLOTHSIM_SIMD_END

@@ -3,8 +3,9 @@
 // kernel of step.cpp's self-collision stage. Internal to the stepper.
 #include "clothsim/spatial_hash.h"
 #include "clothsim/step.h"
+#include "simd_target.h"
 
-namespace clothsim {
+CLOTHSIM_SIMD_BEGIN
 
 // Every pair of masses in one box closer than 2 * thickness pushes both
 // apart; each free mass then moves by the average of its pushes /
@@ -15,4 +16,4 @@ namespace clothsim {
 void self_collide_buckets(const ClothModel& model, const SimParams& params, ClothState& state,
                           StepWorkspace& ws, SpatialHash::Range buckets);
 
-}  // namespace clothsim
+CLOTHSIM_SIMD_END

@@ -11,7 +11,7 @@
 #include "clothsim/step.h"
 #include "lanes.h"
 
-namespace clothsim {
+CLOTHSIM_SIMD_BEGIN
 namespace {
 
 // The positions, written in place by the corrections.
@@ -181,4 +181,4 @@ int enforce_provot(const ClothModel& model, ClothState& state) {
   return provot_sweep_families(model, state, 0, spring_family_count);
 }
 
-}  // namespace clothsim
+CLOTHSIM_SIMD_END

@@ -5,8 +5,9 @@
 // stepper (step.cpp); enforce_provot() in step.h is the public entry.
 #include "clothsim/cloth_model.h"
 #include "clothsim/cloth_state.h"
+#include "simd_target.h"
 
-namespace clothsim {
+CLOTHSIM_SIMD_BEGIN
 
 // Families [first, last) swept whole, one after another, in slot order.
 // Returns the springs it corrected.
@@ -20,4 +21,4 @@ int provot_family_part(const ClothModel& model, ClothState& state, int family, i
 // Whether provot_family_part() can split every family into chains.
 bool provot_splits(const ClothModel& model);
 
-}  // namespace clothsim
+CLOTHSIM_SIMD_END

@@ -21,9 +21,10 @@
 #include "fused_forces.h"
 #include "point_self_collision.h"
 #include "provot.h"
+#include "simd_target.h"
 #include "step_formulas.h"
 
-namespace clothsim {
+CLOTHSIM_SIMD_BEGIN
 namespace {
 
 // Grids smaller than this sweep Provot's families along rows on one thread
@@ -48,7 +49,7 @@ double seconds_since(Clock::time_point& mark) {
   return s;
 }
 
-std::ptrdiff_t max_family_offset(const ClothModel& model) {
+[[maybe_unused]] std::ptrdiff_t max_family_offset(const ClothModel& model) {  // (the workspace's)
   std::ptrdiff_t m = 0;
   for (const SpringFamily& f : model.spring_families) m = std::max(m, f.offset);
   return m;
@@ -371,6 +372,12 @@ void collide_range(const ClothModel& model, const Colliders& colliders, ClothSta
 }
 
 }  // namespace
+CLOTHSIM_SIMD_END
+
+// The workspace is no kernel: built once, by the baseline target's copy of this file.
+#if defined(CLOTHSIM_SIMD_BASELINE)
+namespace clothsim {
+using namespace CLOTHSIM_SIMD_NS;
 
 StepWorkspace::StepWorkspace(const ClothModel& model) : robust(model) {
   // Padded by the largest offset so the Verlet gather can read slot
@@ -397,6 +404,11 @@ StepWorkspace::StepWorkspace(const ClothModel& model) : robust(model) {
   for (int t = 0; t < tris; ++t)
     for (int v : model.triangles[t]) vertex_triangles[fill[v]++] = t;
 }
+
+}  // namespace clothsim
+#endif
+
+CLOTHSIM_SIMD_BEGIN
 
 void accumulate_spring_forces(const ClothModel& model, const SimParams& params, const ClothState& state,
                               StepWorkspace& ws) {
@@ -585,7 +597,7 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
 
 void step(const ClothModel& model, const Colliders& colliders, const SimParams& params, ClothState& state,
           StepWorkspace& ws) {
-  simulate_steps(model, colliders, params, state, ws, 1);
+  CLOTHSIM_SIMD_NS::simulate_steps(model, colliders, params, state, ws, 1);
 }
 
-}  // namespace clothsim
+CLOTHSIM_SIMD_END

@@ -5,8 +5,9 @@
 #include <cstddef>
 
 #include "lanes.h"
+#include "simd_target.h"
 
-namespace clothsim {
+CLOTHSIM_SIMD_BEGIN
 
 template <class T>
 struct Force3T {
@@ -41,4 +42,4 @@ template <class T>
   return now + w * keep * (now - before) + w * force * dt2_over_m;
 }
 
-}  // namespace clothsim
+CLOTHSIM_SIMD_END
