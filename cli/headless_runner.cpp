@@ -111,6 +111,7 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
       {"intact_triangles", intact_triangle_count(model, state)},
       {"finite", finite},
       {"simd", simd_target()},
+      {"state_hash", state_hash(state)},
   };
   // Non-finite numbers have no JSON form; an unstable run reports null there.
   if (finite) {

@@ -7,7 +7,7 @@ what="${1:-all}"
 build_pkgs=(cmake g++ make pkg-config libeigen3-dev nlohmann-json3-dev libcli11-dev
   libstb-dev libomp-dev libglfw3-dev libimgui-dev libepoxy-dev libgl-dev)
 test_pkgs=(libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri
-  libglx-mesa0 clang libclang-rt-14-dev)
+  libglx-mesa0 clang libclang-rt-14-dev qemu-user)
 
 pkgs=("${build_pkgs[@]}")
 [ "$what" = build ] || pkgs+=("${test_pkgs[@]}")

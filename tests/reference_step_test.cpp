@@ -1,13 +1,17 @@
 // The library's step (grid sweeps, threads, Jacobi self-collision) against the
 // scalar reference written straight from the assignment.
+#include "reference_step.h"
+
 #include <gtest/gtest.h>
 
+#include <string>
+#include <tuple>
 #include <utility>
 
 #include "clothsim/cloth_metrics.h"
+#include "clothsim/simd.h"
 #include "clothsim/step.h"
 #include "clothsim/tearing.h"
-#include "reference_step.h"
 #include "test_support.h"
 
 namespace clothsim {
@@ -42,7 +46,19 @@ struct BothSteps {
 
 int one_second(const Scene& s) { return s.params.frames_per_sec * s.params.simulation_steps; }
 
-class AgainstReference : public ::testing::TestWithParam<const char*> {};
+// Each case runs under every SIMD target this machine supports (clothsim/simd.h):
+// every target's kernels must give the reference's bits.
+class AgainstReference : public ::testing::TestWithParam<std::tuple<const char*, std::string>> {
+ protected:
+  void SetUp() override { use_simd_target(std::get<1>(GetParam())); }
+  void TearDown() override { use_simd_target(supported_simd_targets().front()); }
+};
+
+std::string case_name(const ::testing::TestParamInfo<AgainstReference::ParamType>& info) {
+  std::string scene = std::get<0>(info.param);
+  scene = scene.substr(0, scene.find('.'));
+  return scene + "_" + std::get<1>(info.param);
+}
 
 // One simulated second (2700 steps) of every seed scene, and of the wind
 // scene (turbulent wind on every triangle: the same wind.h functions, summed
@@ -51,14 +67,18 @@ class AgainstReference : public ::testing::TestWithParam<const char*> {};
 // without FMA contraction (ISO C++ mode), so on one thread or two it rounds
 // exactly as the reference does: any difference at all is a bug.
 TEST_P(AgainstReference, OneSimulatedSecondAgrees) {
-  const Scene scene = test::shipped_scene(GetParam());
+  const Scene scene = test::shipped_scene(std::get<0>(GetParam()));
   const BothSteps run(scene, one_second(scene));
+  EXPECT_EQ(simd_target(), std::get<1>(GetParam()));
   EXPECT_EQ(max_difference(run.fast, run.ref), 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(SeedScenes, AgainstReference,
-                         ::testing::Values("pinned2.json", "pinned4.json", "sphere.json", "plane.json",
-                                           "selfCollision.json", "wind.json", "tear.json"));
+                         ::testing::Combine(::testing::Values("pinned2.json", "pinned4.json", "sphere.json",
+                                                              "plane.json", "selfCollision.json", "wind.json",
+                                                              "tear.json"),
+                                            ::testing::ValuesIn(supported_simd_targets())),
+                         case_name);
 
 // The tear scene spring for spring: the same springs tear, at the same steps
 // (the positions above would drift apart at once otherwise), and the count agrees.

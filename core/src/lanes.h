@@ -2,8 +2,9 @@
 // Eight doubles (or 64-bit integers) in one vector register, through GCC's
 // and clang's vector extensions: the step's hand-vectorised kernels use them
 // where the auto-vectoriser gives up (short buckets, values carried between
-// iterations). One AVX-512 register with -march=native, two or four narrower
-// ones otherwise.
+// iterations). One AVX-512 register on the avx512 target, two AVX ones on
+// avx2, four SSE ones on sse4 and sse2 (simd_target.h); each function below
+// has the same lanes' results on every target.
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -29,6 +30,22 @@ inline void store_lanes(T* p, const Vector& v) {
   std::memcpy(p, &v, sizeof v);
 }
 
+#if defined(CLOTHSIM_SIMD_AVX2) && !defined(CLOTHSIM_SIMD_AVX512)
+// The halves of a vector as AVX registers, and the mask bits of a half as
+// lanes of all ones (the form the AVX2 masked and blend instructions take).
+inline __m256d lower_half(const Lanes& v) { return reinterpret_cast<const __m256d*>(&v)[0]; }
+inline __m256d upper_half(const Lanes& v) { return reinterpret_cast<const __m256d*>(&v)[1]; }
+inline Lanes from_halves(__m256d lo, __m256d hi) {
+  Lanes r;
+  reinterpret_cast<__m256d*>(&r)[0] = lo, reinterpret_cast<__m256d*>(&r)[1] = hi;
+  return r;
+}
+inline __m256i half_mask(unsigned bits) {
+  const __m256i each = _mm256_set_epi64x(8, 4, 2, 1);
+  return _mm256_cmpeq_epi64(_mm256_and_si256(_mm256_set1_epi64x(bits), each), each);
+}
+#endif
+
 // The lanes whose bit is set in `mask` read from / written to p[lane]; the
 // others are neither read nor written (so a vector may end past an array, or
 // run into slots another thread owns). Read lanes outside the mask are 0.
@@ -36,10 +53,11 @@ inline Lanes masked_load(const double* p, unsigned mask) {
 #if defined(CLOTHSIM_SIMD_AVX512)
   const __m512d r = _mm512_maskz_loadu_pd(static_cast<__mmask8>(mask), p);
   return reinterpret_cast<const Lanes&>(r);
+#elif defined(CLOTHSIM_SIMD_AVX2)
+  return from_halves(_mm256_maskload_pd(p, half_mask(mask)), _mm256_maskload_pd(p + 4, half_mask(mask >> 4)));
 #else
   Lanes r = {};
-  for (int l = 0; l < lane_count; ++l)
-    if (mask >> l & 1) r[l] = p[l];
+  for (unsigned m = mask & 0xffu; m != 0; m &= m - 1) r[std::countr_zero(m)] = p[std::countr_zero(m)];
   return r;
 #endif
 }
@@ -47,9 +65,11 @@ inline Lanes masked_load(const double* p, unsigned mask) {
 inline void masked_store(double* p, unsigned mask, const Lanes& v) {
 #if defined(CLOTHSIM_SIMD_AVX512)
   _mm512_mask_storeu_pd(p, static_cast<__mmask8>(mask), reinterpret_cast<const __m512d&>(v));
+#elif defined(CLOTHSIM_SIMD_AVX2)
+  _mm256_maskstore_pd(p, half_mask(mask), lower_half(v));
+  _mm256_maskstore_pd(p + 4, half_mask(mask >> 4), upper_half(v));
 #else
-  for (int l = 0; l < lane_count; ++l)
-    if (mask >> l & 1) p[l] = v[l];
+  for (unsigned m = mask & 0xffu; m != 0; m &= m - 1) p[std::countr_zero(m)] = v[std::countr_zero(m)];
 #endif
 }
 
@@ -67,17 +87,24 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
   for (int l = 2, n = std::popcount(mask); l < n; ++l) s += p[l];
   return s;
 #else
-  for (int l = 0; l < lane_count; ++l)
-    if (mask >> l & 1) s += v[l];
+  for (unsigned m = mask & 0xffu; m != 0; m &= m - 1) s += v[std::countr_zero(m)];
   return s;
 #endif
 }
 
 // Bit l set where lane l is set (all ones): a comparison's lanes as a mask.
-// One instruction with AVX-512DQ; GCC extracts the lanes one by one otherwise.
+// One instruction with AVX-512DQ, a sign-bit gather per register below it
+// (GCC would extract the lanes one by one).
 [[gnu::always_inline]] inline unsigned lane_mask(const LaneBits& v) {
 #if defined(CLOTHSIM_SIMD_AVX512)
   return _mm512_movepi64_mask(reinterpret_cast<__m512i>(v));
+#elif defined(CLOTHSIM_SIMD_AVX2)
+  const __m256d* half = reinterpret_cast<const __m256d*>(&v);
+  return static_cast<unsigned>(_mm256_movemask_pd(half[0]) | _mm256_movemask_pd(half[1]) << 4);
+#elif defined(__SSE2__)
+  const __m128d* q = reinterpret_cast<const __m128d*>(&v);
+  return static_cast<unsigned>(_mm_movemask_pd(q[0]) | _mm_movemask_pd(q[1]) << 2 |
+                               _mm_movemask_pd(q[2]) << 4 | _mm_movemask_pd(q[3]) << 6);
 #else
   unsigned bits = 0;
   for (int l = 0; l < lane_count; ++l) bits |= static_cast<unsigned>(v[l] & 1) << l;
@@ -136,10 +163,13 @@ inline unsigned lanes_before(int count) { return count >= lane_count ? 0xffu : (
   const __m512d r = _mm512_mask_blend_pd(static_cast<__mmask8>(mask), reinterpret_cast<const __m512d&>(b),
                                          reinterpret_cast<const __m512d&>(a));
   return reinterpret_cast<const Lanes&>(r);
+#elif defined(CLOTHSIM_SIMD_AVX2)
+  return from_halves(
+      _mm256_blendv_pd(lower_half(b), lower_half(a), _mm256_castsi256_pd(half_mask(mask))),
+      _mm256_blendv_pd(upper_half(b), upper_half(a), _mm256_castsi256_pd(half_mask(mask >> 4))));
 #else
-  Lanes r;
-  for (int l = 0; l < lane_count; ++l) r[l] = mask >> l & 1 ? a[l] : b[l];
-  return r;
+  const LaneBits bits = {1, 2, 4, 8, 16, 32, 64, 128};
+  return (bits & static_cast<std::int64_t>(mask)) != 0 ? a : b;
 #endif
 }
 
@@ -151,6 +181,14 @@ inline Lanes square_root(const Lanes& v) {
   // (the maskz form: GCC 12 warns of _mm512_sqrt_pd's undefined pass-through)
   const __m512d r = _mm512_maskz_sqrt_pd(0xff, reinterpret_cast<const __m512d&>(v));
   return reinterpret_cast<const Lanes&>(r);
+#elif defined(CLOTHSIM_SIMD_AVX2)
+  return from_halves(_mm256_sqrt_pd(lower_half(v)), _mm256_sqrt_pd(upper_half(v)));
+#elif defined(__SSE2__)
+  Lanes r;
+  const __m128d* q = reinterpret_cast<const __m128d*>(&v);
+  __m128d* out = reinterpret_cast<__m128d*>(&r);
+  for (int h = 0; h < 4; ++h) out[h] = _mm_sqrt_pd(q[h]);
+  return r;
 #else
   Lanes r;
   for (int l = 0; l < lane_count; ++l) r[l] = std::sqrt(v[l]);
@@ -165,6 +203,9 @@ inline Lanes joined_lanes(const Lanes& a, const Lanes& b, int first) {
   const __m512i index = _mm512_add_epi64(_mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0), _mm512_set1_epi64(first));
   const __m512d r = _mm512_permutex2var_pd(reinterpret_cast<const __m512d&>(a), index, reinterpret_cast<const __m512d&>(b));
   return reinterpret_cast<const Lanes&>(r);
+#elif defined(__GNUC__) && !defined(__clang__)
+  // (first is a constant where the kernels call this: GCC then picks the shuffles)
+  return __builtin_shuffle(a, b, LaneBits{0, 1, 2, 3, 4, 5, 6, 7} + first);
 #else
   Lanes r;
   for (int l = 0; l < lane_count; ++l) r[l] = l + first < lane_count ? a[l + first] : b[l + first - lane_count];
