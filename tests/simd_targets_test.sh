@@ -19,7 +19,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 run() {
   local name="$1"; shift
   "$@" "$bin" --headless -f "$scene" --frames 4 --threads 1 --export-obj "$work/$name" \
-    --summary "$work/$name.json" > /dev/null
+    --summary "$work/$name.json" > /dev/null 2> "$work/$name.err" || fail "$name: $(cat "$work/$name.err")"
 }
 field() { sed -n "s/^  \"$2\": \"\{0,1\}\([^\",]*\)\"\{0,1\},\{0,1\}$/\1/p" "$work/$1.json"; }
 same_as_native() {
@@ -60,7 +60,8 @@ CLOTHSIM_SIMD=avx3 "$bin" --headless -f "$scene" --frames 0 > /dev/null 2> "$wor
 code=$?
 set -e
 [ "$code" = 2 ] || fail "CLOTHSIM_SIMD=avx3 exited $code, not 2"
-grep -q "clothsim: CLOTHSIM_SIMD: unknown SIMD target 'avx3' (this build has: ${all[*]// /, }" "$work/err" ||
+names="${all[*]}"
+grep -q "clothsim: CLOTHSIM_SIMD: unknown SIMD target 'avx3' (this build has: ${names// /, })" "$work/err" ||
   fail "CLOTHSIM_SIMD=avx3: $(cat "$work/err")"
 
 [ "$(uname -m)" = x86_64 ] || exit 0

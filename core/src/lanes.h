@@ -46,6 +46,52 @@ inline __m256i half_mask(unsigned bits) {
 }
 #endif
 
+// Below AVX-512, GCC lowers an 8-lane comparison lane by lane through scalar
+// registers; the comparisons are written per register instead: two AVX ones
+// or four SSE2 ones, with the same ordered / unordered semantics.
+#if defined(CLOTHSIM_SIMD_AVX2) && !defined(CLOTHSIM_SIMD_AVX512)
+#define CLOTHSIM_LANES_BY_REGISTER 1
+using Register = __m256d;
+constexpr int register_lanes = 4;
+inline Register broadcast(double v) { return _mm256_set1_pd(v); }
+inline Register less_than(Register a, Register b) { return _mm256_cmp_pd(a, b, _CMP_LT_OQ); }
+inline Register not_equal(Register a, Register b) { return _mm256_cmp_pd(a, b, _CMP_NEQ_UQ); }
+inline Register bits_and(Register a, Register b) { return _mm256_and_pd(a, b); }
+inline Register equal_int64(Register a, std::int64_t v) {
+  return _mm256_castsi256_pd(_mm256_cmpeq_epi64(_mm256_castpd_si256(a), _mm256_set1_epi64x(v)));
+}
+inline unsigned sign_bits(Register r) { return static_cast<unsigned>(_mm256_movemask_pd(r)); }
+#elif defined(__SSE2__) && !defined(CLOTHSIM_SIMD_AVX512)
+#define CLOTHSIM_LANES_BY_REGISTER 1
+using Register = __m128d;
+constexpr int register_lanes = 2;
+inline Register broadcast(double v) { return _mm_set1_pd(v); }
+inline Register less_than(Register a, Register b) { return _mm_cmplt_pd(a, b); }
+inline Register not_equal(Register a, Register b) { return _mm_cmpneq_pd(a, b); }
+inline Register bits_and(Register a, Register b) { return _mm_and_pd(a, b); }
+inline Register equal_int64(Register a, std::int64_t v) {
+  // both 32-bit halves equal (SSE2 compares 32 bits at a time)
+  const __m128i e = _mm_cmpeq_epi32(_mm_castpd_si128(a), _mm_set1_epi64x(v));
+  return _mm_castsi128_pd(_mm_and_si128(e, _mm_shuffle_epi32(e, _MM_SHUFFLE(2, 3, 0, 1))));
+}
+inline unsigned sign_bits(Register r) { return static_cast<unsigned>(_mm_movemask_pd(r)); }
+#endif
+
+#if defined(CLOTHSIM_LANES_BY_REGISTER)
+constexpr int registers_per_vector = lane_count / register_lanes;
+template <class Vector>
+[[gnu::always_inline]] inline const Register* registers_of(const Vector& v) {
+  return reinterpret_cast<const Register*>(&v);
+}
+// Bit l set where lane l of register_test(r) (r = 0, 1, ...) is all ones.
+template <class Test>
+[[gnu::always_inline]] inline unsigned mask_of(Test register_test) {
+  unsigned bits = 0;
+  for (int r = 0; r < registers_per_vector; ++r) bits |= sign_bits(register_test(r)) << (r * register_lanes);
+  return bits;
+}
+#endif
+
 // The lanes whose bit is set in `mask` read from / written to p[lane]; the
 // others are neither read nor written (so a vector may end past an array, or
 // run into slots another thread owns). Read lanes outside the mask are 0.
@@ -119,6 +165,9 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
   // into a vector and back)
   return _mm512_mask_cmp_pd_mask(static_cast<__mmask8>(within), reinterpret_cast<const __m512d&>(v),
                                  _mm512_set1_pd(limit), _CMP_LT_OQ);
+#elif defined(CLOTHSIM_LANES_BY_REGISTER)
+  const Register l = broadcast(limit);
+  return mask_of([&](int r) { return less_than(registers_of(v)[r], l); }) & within;
 #else
   return lane_mask(v < limit) & within;
 #endif
@@ -129,6 +178,8 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
 #if defined(CLOTHSIM_SIMD_AVX512)
   return _mm512_mask_cmp_pd_mask(static_cast<__mmask8>(within), reinterpret_cast<const __m512d&>(a),
                                  reinterpret_cast<const __m512d&>(b), _CMP_LT_OQ);
+#elif defined(CLOTHSIM_LANES_BY_REGISTER)
+  return mask_of([&](int r) { return less_than(registers_of(a)[r], registers_of(b)[r]); }) & within;
 #else
   return lane_mask(a < b) & within;
 #endif
@@ -139,6 +190,8 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
 #if defined(CLOTHSIM_SIMD_AVX512)
   return _mm512_mask_cmp_pd_mask(static_cast<__mmask8>(within), reinterpret_cast<const __m512d&>(v),
                                  _mm512_setzero_pd(), _CMP_NEQ_UQ);
+#elif defined(CLOTHSIM_LANES_BY_REGISTER)
+  return mask_of([&](int r) { return not_equal(registers_of(v)[r], broadcast(0.0)); }) & within;
 #else
   return lane_mask(v != 0.0) & within;
 #endif
@@ -149,6 +202,8 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
 #if defined(CLOTHSIM_SIMD_AVX512)
   return _mm512_mask_cmpeq_epi64_mask(static_cast<__mmask8>(within), reinterpret_cast<const __m512i&>(v),
                                       _mm512_set1_epi64(value));
+#elif defined(CLOTHSIM_LANES_BY_REGISTER)
+  return mask_of([&](int r) { return equal_int64(registers_of(v)[r], value); }) & within;
 #else
   return lane_mask(v == value) & within;
 #endif
@@ -167,9 +222,36 @@ inline unsigned lanes_before(int count) { return count >= lane_count ? 0xffu : (
   return from_halves(
       _mm256_blendv_pd(lower_half(b), lower_half(a), _mm256_castsi256_pd(half_mask(mask))),
       _mm256_blendv_pd(upper_half(b), upper_half(a), _mm256_castsi256_pd(half_mask(mask >> 4))));
+#elif defined(__SSE2__)
+  Lanes r;
+  __m128d* out = reinterpret_cast<__m128d*>(&r);
+  for (int k = 0; k < 4; ++k) {
+    const unsigned two = mask >> (2 * k);
+    const __m128d m = _mm_castsi128_pd(_mm_set_epi64x(-std::int64_t(two >> 1 & 1), -std::int64_t(two & 1)));
+    out[k] = _mm_or_pd(_mm_and_pd(m, registers_of(a)[k]), _mm_andnot_pd(m, registers_of(b)[k]));
+  }
+  return r;
 #else
-  const LaneBits bits = {1, 2, 4, 8, 16, 32, 64, 128};
-  return (bits & static_cast<std::int64_t>(mask)) != 0 ? a : b;
+  Lanes r;
+  for (int l = 0; l < lane_count; ++l) r[l] = mask >> l & 1 ? a[l] : b[l];
+  return r;
+#endif
+}
+
+// v where cond > 0.0, +0.0 elsewhere (NaN included): an AND with the
+// comparison, per register below AVX-512.
+inline double where_positive(double cond, double v) { return cond > 0.0 ? v : 0.0; }
+[[gnu::always_inline]] inline Lanes where_positive(const Lanes& cond, const Lanes& v) {
+#if defined(CLOTHSIM_SIMD_AVX512)
+  return cond > 0.0 ? v : Lanes{};
+#elif defined(CLOTHSIM_LANES_BY_REGISTER)
+  Lanes r;
+  Register* out = reinterpret_cast<Register*>(&r);
+  for (int k = 0; k < registers_per_vector; ++k)
+    out[k] = bits_and(registers_of(v)[k], less_than(broadcast(0.0), registers_of(cond)[k]));
+  return r;
+#else
+  return cond > 0.0 ? v : Lanes{};
 #endif
 }
 

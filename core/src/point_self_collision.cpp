@@ -227,7 +227,7 @@ void move_pushed(const Sorted& s, const Sums& sums, const int* entries, const st
   for (int begin = first; begin < last; begin += lane_count) {
     const unsigned in_bucket = lanes_before(last - begin);
     const Lanes count = masked_load(sums.count + begin, in_bucket);
-    unsigned pushed = lane_mask(count != 0.0) & in_bucket;
+    unsigned pushed = lanes_nonzero(count, in_bucket);
     if (pushed == 0) continue;
     Lanes x, y, z;
     load_lanes(x, s.x + begin), load_lanes(y, s.y + begin), load_lanes(z, s.z + begin);

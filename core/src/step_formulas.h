@@ -22,7 +22,7 @@ template <class T>
                                                double ks) {
   const T len = square_root(dx * dx + dy * dy + dz * dz);
   const T stretch_force = alive * ks * (len - rest);
-  const T s = len > 0.0 ? stretch_force / len : T{};
+  const T s = where_positive(len, stretch_force / len);
   return {s * dx, s * dy, s * dz};
 }
 
