@@ -7,6 +7,7 @@ set(CLOTHSIM_KERNEL_SOURCES
   src/provot.cpp
   src/fused_forces.cpp
   src/point_self_collision.cpp
+  src/hash_keys.cpp
   src/simd_kernels.cpp
 )
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")

@@ -177,4 +177,10 @@ Vec3 self_collision_push(const Vec3& pi, const Vec3& pj, double thickness) {
   return kernels().self_collision_push(pi, pj, thickness);
 }
 
+int keys_and_buckets(const double* __restrict x, const double* __restrict y, const double* __restrict z,
+                     double bx, double by, double bz, std::uint32_t mask, CellKey* __restrict key,
+                     std::uint32_t* __restrict bucket, int begin, int end) {
+  return kernels().keys_and_buckets(x, y, z, bx, by, bz, mask, key, bucket, begin, end);
+}
+
 }  // namespace clothsim

@@ -4,46 +4,10 @@
 #include <bit>
 #include <cmath>
 
+#include "hash_keys.h"
+
 namespace clothsim {
-namespace {
-
-constexpr int bits_per_axis = 21;
-constexpr std::int64_t axis_limit = (std::int64_t{1} << (bits_per_axis - 1)) - 1;  // +-1,048,575 boxes
-
-// floor(), not truncation: truncation would merge boxes -1 and 0.
-// Far-away coordinates are clamped into the outermost box; NaN lands in box 0.
-// Branch-free so the key loop vectorises.
-inline std::uint64_t axis_bits(double coord, double box) {
-  double cell = std::floor(coord / box);
-  cell = cell == cell ? cell : 0.0;
-  cell = std::min(std::max(cell, -double(axis_limit)), double(axis_limit));
-  // straight to 64 bits (one conversion per lane with AVX-512DQ; through 32
-  // bits the vectorised loop widened and shuffled every lane)
-  return static_cast<std::uint64_t>(static_cast<std::int64_t>(cell) + (axis_limit + 1));  // 1 .. 2^21 - 1
-}
-
-// splitmix64 finaliser: neighbouring boxes land in unrelated buckets.
-inline std::uint64_t mix(std::uint64_t key) {
-  key ^= key >> 30;
-  key *= 0xbf58476d1ce4e5b9ull;
-  key ^= key >> 27;
-  key *= 0x94d049bb133111ebull;
-  key ^= key >> 31;
-  return key;
-}
-
-// The bucket of a box: boxes in one 2 x 2 x 2 block share a run of eight
-// neighbouring buckets (their low coordinate bits pick which), and blocks are
-// scattered by mix(). Masses next to each other in the grid then hit the
-// bucket tables a cache line at a time instead of at random.
-constexpr CellKey low_bits = CellKey{1} | (CellKey{1} << bits_per_axis) | (CellKey{1} << (2 * bits_per_axis));
-inline std::uint32_t bucket_of(CellKey key, std::uint32_t mask) {
-  const auto local = static_cast<std::uint32_t>((key & 1) | ((key >> (bits_per_axis - 1)) & 2) |
-                                                ((key >> (2 * bits_per_axis - 2)) & 4));
-  return ((static_cast<std::uint32_t>(mix(key & ~low_bits)) << 3) | local) & mask;
-}
-
-}  // namespace
+using namespace hash_keys;
 
 CellKey cell_key(double x, double y, double z, const Vec3& box_size) {
   return axis_bits(x, box_size.x()) | (axis_bits(y, box_size.y()) << bits_per_axis) |
@@ -51,25 +15,6 @@ CellKey cell_key(double x, double y, double z, const Vec3& box_size) {
 }
 
 std::uint32_t SpatialHash::bucket(CellKey key) const { return bucket_of(key, mask_); }
-
-namespace {
-
-// Returns how many masses changed box.
-int keys_and_buckets(const double* __restrict x, const double* __restrict y, const double* __restrict z,
-                     double bx, double by, double bz, std::uint32_t mask, CellKey* __restrict key,
-                     std::uint32_t* __restrict bucket, int begin, int end) {
-  int changed = 0;
-  for (int i = begin; i < end; ++i) {
-    const CellKey k =
-        axis_bits(x[i], bx) | (axis_bits(y[i], by) << bits_per_axis) | (axis_bits(z[i], bz) << (2 * bits_per_axis));
-    changed += k != key[i];
-    key[i] = k;
-  }
-  for (int i = begin; i < end; ++i) bucket[i] = bucket_of(key[i], mask);
-  return changed;
-}
-
-}  // namespace
 
 void SpatialHash::reserve(int particle_count, int max_parts) {
   // At least as many buckets as masses: a box holds about nine masses of a
