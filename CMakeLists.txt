@@ -34,9 +34,10 @@ add_library(clothsim_options INTERFACE)
 # -fno-trapping-math: lets floor() and float-to-int conversions vectorise; no rounding changes.
 # -Wno-missing-field-initializers: shapes are aggregates whose trailing members
 # (friction, motion) have defaults; leaving them out in {origin, radius} means those.
-# -Wno-psabi: without AVX-512 (CLOTHSIM_NATIVE=OFF) the compilers note that an
-# 8-lane vector (core/src/lanes.h) returned by value changes the ABI; those
-# functions are all inline within one file, so no call crosses that ABI.
+# -Wno-psabi: below AVX-512 (the avx2, sse4 and sse2 kernel targets) the
+# compilers note that an 8-lane vector (core/src/lanes.h) returned by value
+# changes the ABI; those functions are all inline within one file, so no call
+# crosses that ABI.
 target_compile_options(clothsim_options INTERFACE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers -Wno-psabi
   -ffp-contract=off -fno-math-errno
   -fno-trapping-math
