@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages clothsim needs to build, test and run.
-# Usage: scripts/install-deps.sh [build|test|all]  (default: all)
+# Usage: scripts/install-deps.sh [build|test|all|aarch64]  (default: all; aarch64: all and the cross tools)
 set -euo pipefail
 what="${1:-all}"
 
@@ -9,8 +9,12 @@ build_pkgs=(cmake g++ make pkg-config libeigen3-dev nlohmann-json3-dev libcli11-
 test_pkgs=(libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri
   libglx-mesa0 clang libclang-rt-14-dev qemu-user)
 
+# scripts/check-aarch64.sh: the cross compiler and the emulator
+aarch64_pkgs=(g++-aarch64-linux-gnu qemu-user)
+
 pkgs=("${build_pkgs[@]}")
 [ "$what" = build ] || pkgs+=("${test_pkgs[@]}")
+[ "$what" = aarch64 ] && pkgs+=("${aarch64_pkgs[@]}")
 
 missing=()
 for p in "${pkgs[@]}"; do
