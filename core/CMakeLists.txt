@@ -56,5 +56,7 @@ foreach(simd_target IN LISTS CLOTHSIM_SIMD_TARGETS)
   target_include_directories(clothsim_kernels_${simd_target} PRIVATE include)
   target_link_libraries(clothsim_kernels_${simd_target}
     PRIVATE clothsim_options Eigen3::Eigen OpenMP::OpenMP_CXX)
+  # position-independent, so a shared library (the Python module) can take the objects
+  set_target_properties(clothsim_kernels_${simd_target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_sources(clothsim_core PRIVATE $<TARGET_OBJECTS:clothsim_kernels_${simd_target}>)
 endforeach()
