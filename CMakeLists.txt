@@ -11,7 +11,7 @@ endif()
 option(CLOTHSIM_BUILD_VIEWER "Build the OpenGL viewer (needs GLFW, ImGui, libepoxy)" ON)
 option(CLOTHSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CLOTHSIM_BUILD_BENCH "Build the benchmarks" ON)
-option(CLOTHSIM_NATIVE "Compile for this machine's CPU (-march=native) when the compiler supports it" ON)
+option(CLOTHSIM_NATIVE "Compile everything for this machine's CPU (-march=native): the binary then runs only on such CPUs; the default build picks its SIMD target at run time (core/src/simd_target.h)" OFF)
 option(CLOTHSIM_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(CLOTHSIM_BUILD_PYTHON "Build the Python module when python3-dev and pybind11 are installed" ON)
 
@@ -36,14 +36,15 @@ add_library(clothsim_options INTERFACE)
 # -fno-trapping-math: lets floor() and float-to-int conversions vectorise; no rounding changes.
 # -Wno-missing-field-initializers: shapes are aggregates whose trailing members
 # (friction, motion) have defaults; leaving them out in {origin, radius} means those.
-# -Wno-psabi: without AVX-512 (CLOTHSIM_NATIVE=OFF) the compilers note that an
-# 8-lane vector (core/src/lanes.h) returned by value changes the ABI; those
-# functions are all inline within one file, so no call crosses that ABI.
+# -Wno-psabi: below AVX-512 (the avx2, sse4 and sse2 kernel targets) the
+# compilers note that an 8-lane vector (core/src/lanes.h) returned by value
+# changes the ABI; those functions are all inline within one file, so no call
+# crosses that ABI.
 target_compile_options(clothsim_options INTERFACE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers -Wno-psabi
   -ffp-contract=off -fno-math-errno
   -fno-trapping-math
   $<$<CONFIG:Release>:-O3>)
-if(CLOTHSIM_HAS_MARCH_NATIVE)
+if(CLOTHSIM_NATIVE AND CLOTHSIM_HAS_MARCH_NATIVE)
   target_compile_options(clothsim_options INTERFACE -march=native)
 endif()
 

@@ -17,6 +17,7 @@
 #include "clothsim/point_cache.h"
 #include "clothsim/scene.h"
 #include "clothsim/self_collision_check.h"
+#include "clothsim/simd.h"
 #include "clothsim/stability.h"
 #include "clothsim/step.h"
 #include "clothsim/tearing.h"
@@ -135,6 +136,7 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
       {"torn_springs", state.torn_springs},
       {"intact_triangles", intact_triangle_count(model, state)},
       {"finite", finite},
+      {"simd", simd_target()},
       // the positions' bits (state_hash), as the Python module's Simulation.state_hash
       {"state_hash", state_hash(state)},
   };

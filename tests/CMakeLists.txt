@@ -46,8 +46,11 @@ foreach(t ${CORE_TESTS})
   gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "${TEST_ENV}" LABELS "${labels}" TIMEOUT 900)
 endforeach()
-# the xpbd test reaches the solver's internal sweeps (core/src/xpbd)
+# the xpbd test reaches the solver's internal sweeps (core/src/xpbd), the
+# baseline SIMD target's copy (core/src/simd_target.h)
 target_include_directories(xpbd_test PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
+string(TOUPPER ${CLOTHSIM_SIMD_BASELINE_TARGET} baseline_macro)
+target_compile_definitions(xpbd_test PRIVATE CLOTHSIM_SIMD_TARGET_${baseline_macro})
 # The determinism test once per SIMD target listed (run with CLOTHSIM_SIMD=NAME;
 # "default" runs without it: the target the library picks).
 set(CLOTHSIM_DETERMINISM_SIMD_TARGETS default CACHE STRING "SIMD targets the determinism test runs under")
@@ -64,6 +67,12 @@ endforeach()
 
 # GCC 12 warns inside its own AVX-512 intrinsics where Eigen's eigen solver inlines them
 set_source_files_properties(stability_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+
+# The clothsim binary under each SIMD target, and on emulated AVX2 and SSE4.2
+# processors (qemu-user; skipped without it): the same bits everywhere.
+add_test(NAME simd_targets_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/simd_targets_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(simd_targets_test PROPERTIES
+  ENVIRONMENT "${TEST_ENV}" LABELS core TIMEOUT 600 SKIP_RETURN_CODE 77)
 
 add_library(test_support STATIC test_support.cpp reference_step.cpp)
 target_include_directories(test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -197,7 +197,9 @@ TEST(Provot, TheSweepGivesThePlainLoopsBits) {
           provot_correct(plain[a], model.pinned[a], plain[b], model.pinned[b], model.spring_rest_length[k]);
         }
         EXPECT_EQ(enforce_provot(model, swept), corrected) << w << " x " << h << " pass " << pass;
-        if (pass == 0) EXPECT_GT(corrected, stretched ? static_cast<int>(model.spring_count()) / 2 : 0);
+        if (pass == 0) {
+          EXPECT_GT(corrected, stretched ? static_cast<int>(model.spring_count()) / 2 : 0);
+        }
       }
       bool same = true;
       for (int i = 0; i < model.particle_count; ++i) same &= swept.get(i) == plain[i];

@@ -2,17 +2,17 @@
 // Eight doubles (or 64-bit integers) in one vector register, through GCC's
 // and clang's vector extensions: the step's hand-vectorised kernels use them
 // where the auto-vectoriser gives up (short buckets, values carried between
-// iterations). One AVX-512 register with -march=native, two or four narrower
-// ones otherwise.
+// iterations). One AVX-512 register on the avx512 target, two AVX ones on
+// avx2, four SSE ones on sse4 and sse2 (simd_target.h); each function below
+// has the same lanes' results on every target.
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#if defined(__AVX512F__)
-#include <immintrin.h>
-#endif
 
-namespace clothsim {
+#include "simd_target.h"
+
+CLOTHSIM_SIMD_BEGIN
 
 using Lanes = double __attribute__((vector_size(8 * sizeof(double))));
 using LaneBits = std::int64_t __attribute__((vector_size(8 * sizeof(double))));
@@ -30,27 +30,92 @@ inline void store_lanes(T* p, const Vector& v) {
   std::memcpy(p, &v, sizeof v);
 }
 
+#if defined(CLOTHSIM_SIMD_AVX2) && !defined(CLOTHSIM_SIMD_AVX512)
+// The halves of a vector as AVX registers, and the mask bits of a half as
+// lanes of all ones (the form the AVX2 masked and blend instructions take).
+inline __m256d lower_half(const Lanes& v) { return reinterpret_cast<const __m256d*>(&v)[0]; }
+inline __m256d upper_half(const Lanes& v) { return reinterpret_cast<const __m256d*>(&v)[1]; }
+inline Lanes from_halves(__m256d lo, __m256d hi) {
+  Lanes r;
+  reinterpret_cast<__m256d*>(&r)[0] = lo, reinterpret_cast<__m256d*>(&r)[1] = hi;
+  return r;
+}
+inline __m256i half_mask(unsigned bits) {
+  const __m256i each = _mm256_set_epi64x(8, 4, 2, 1);
+  return _mm256_cmpeq_epi64(_mm256_and_si256(_mm256_set1_epi64x(bits), each), each);
+}
+#endif
+
+// Below AVX-512, GCC lowers an 8-lane comparison lane by lane through scalar
+// registers; the comparisons are written per register instead: two AVX ones
+// or four SSE2 ones, with the same ordered / unordered semantics.
+#if defined(CLOTHSIM_SIMD_AVX2) && !defined(CLOTHSIM_SIMD_AVX512)
+#define CLOTHSIM_LANES_BY_REGISTER 1
+using Register = __m256d;
+constexpr int register_lanes = 4;
+inline Register broadcast(double v) { return _mm256_set1_pd(v); }
+inline Register less_than(Register a, Register b) { return _mm256_cmp_pd(a, b, _CMP_LT_OQ); }
+inline Register not_equal(Register a, Register b) { return _mm256_cmp_pd(a, b, _CMP_NEQ_UQ); }
+inline Register bits_and(Register a, Register b) { return _mm256_and_pd(a, b); }
+inline Register equal_int64(Register a, std::int64_t v) {
+  return _mm256_castsi256_pd(_mm256_cmpeq_epi64(_mm256_castpd_si256(a), _mm256_set1_epi64x(v)));
+}
+inline unsigned sign_bits(Register r) { return static_cast<unsigned>(_mm256_movemask_pd(r)); }
+#elif defined(__SSE2__) && !defined(CLOTHSIM_SIMD_AVX512)
+#define CLOTHSIM_LANES_BY_REGISTER 1
+using Register = __m128d;
+constexpr int register_lanes = 2;
+inline Register broadcast(double v) { return _mm_set1_pd(v); }
+inline Register less_than(Register a, Register b) { return _mm_cmplt_pd(a, b); }
+inline Register not_equal(Register a, Register b) { return _mm_cmpneq_pd(a, b); }
+inline Register bits_and(Register a, Register b) { return _mm_and_pd(a, b); }
+inline Register equal_int64(Register a, std::int64_t v) {
+  // both 32-bit halves equal (SSE2 compares 32 bits at a time)
+  const __m128i e = _mm_cmpeq_epi32(_mm_castpd_si128(a), _mm_set1_epi64x(v));
+  return _mm_castsi128_pd(_mm_and_si128(e, _mm_shuffle_epi32(e, _MM_SHUFFLE(2, 3, 0, 1))));
+}
+inline unsigned sign_bits(Register r) { return static_cast<unsigned>(_mm_movemask_pd(r)); }
+#endif
+
+#if defined(CLOTHSIM_LANES_BY_REGISTER)
+constexpr int registers_per_vector = lane_count / register_lanes;
+template <class Vector>
+[[gnu::always_inline]] inline const Register* registers_of(const Vector& v) {
+  return reinterpret_cast<const Register*>(&v);
+}
+// Bit l set where lane l of register_test(r) (r = 0, 1, ...) is all ones.
+template <class Test>
+[[gnu::always_inline]] inline unsigned mask_of(Test register_test) {
+  unsigned bits = 0;
+  for (int r = 0; r < registers_per_vector; ++r) bits |= sign_bits(register_test(r)) << (r * register_lanes);
+  return bits;
+}
+#endif
+
 // The lanes whose bit is set in `mask` read from / written to p[lane]; the
 // others are neither read nor written (so a vector may end past an array, or
 // run into slots another thread owns). Read lanes outside the mask are 0.
 inline Lanes masked_load(const double* p, unsigned mask) {
-#if defined(__AVX512F__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   const __m512d r = _mm512_maskz_loadu_pd(static_cast<__mmask8>(mask), p);
   return reinterpret_cast<const Lanes&>(r);
+#elif defined(CLOTHSIM_SIMD_AVX2)
+  return from_halves(_mm256_maskload_pd(p, half_mask(mask)), _mm256_maskload_pd(p + 4, half_mask(mask >> 4)));
 #else
   Lanes r = {};
-  for (int l = 0; l < lane_count; ++l)
-    if (mask >> l & 1) r[l] = p[l];
+  for (unsigned m = mask & 0xffu; m != 0; m &= m - 1) r[std::countr_zero(m)] = p[std::countr_zero(m)];
   return r;
 #endif
 }
 
 inline void masked_store(double* p, unsigned mask, const Lanes& v) {
-#if defined(__AVX512F__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   _mm512_mask_storeu_pd(p, static_cast<__mmask8>(mask), reinterpret_cast<const __m512d&>(v));
+#elif defined(CLOTHSIM_SIMD_AVX2)
+  _mm256_maskstore_pd(p, half_mask(mask), lower_half(v));
+  _mm256_maskstore_pd(p + 4, half_mask(mask >> 4), upper_half(v));
 #else
-  for (int l = 0; l < lane_count; ++l)
-    if (mask >> l & 1) p[l] = v[l];
+  for (unsigned m = mask & 0xffu; m != 0; m &= m - 1) p[std::countr_zero(m)] = v[std::countr_zero(m)];
 #endif
 }
 
@@ -59,7 +124,7 @@ inline void masked_store(double* p, unsigned mask, const Lanes& v) {
 // loop's rounding, to the bit (x + -0.0 is x, +0.0 and -0.0 included), with
 // as many additions as lanes set. A vector of contacts mostly has one or two (200x200 fold: 91%).
 inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
-#if defined(__AVX512F__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   // the set lanes packed to the front, -0.0 behind them
   const __m512d packed = _mm512_mask_compress_pd(_mm512_set1_pd(-0.0), static_cast<__mmask8>(mask),
                                                  reinterpret_cast<const __m512d&>(v));
@@ -68,17 +133,24 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
   for (int l = 2, n = std::popcount(mask); l < n; ++l) s += p[l];
   return s;
 #else
-  for (int l = 0; l < lane_count; ++l)
-    if (mask >> l & 1) s += v[l];
+  for (unsigned m = mask & 0xffu; m != 0; m &= m - 1) s += v[std::countr_zero(m)];
   return s;
 #endif
 }
 
 // Bit l set where lane l is set (all ones): a comparison's lanes as a mask.
-// One instruction with AVX-512DQ; GCC extracts the lanes one by one otherwise.
+// One instruction with AVX-512DQ, a sign-bit gather per register below it
+// (GCC would extract the lanes one by one).
 [[gnu::always_inline]] inline unsigned lane_mask(const LaneBits& v) {
-#if defined(__AVX512DQ__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   return _mm512_movepi64_mask(reinterpret_cast<__m512i>(v));
+#elif defined(CLOTHSIM_SIMD_AVX2)
+  const __m256d* half = reinterpret_cast<const __m256d*>(&v);
+  return static_cast<unsigned>(_mm256_movemask_pd(half[0]) | _mm256_movemask_pd(half[1]) << 4);
+#elif defined(__SSE2__)
+  const __m128d* q = reinterpret_cast<const __m128d*>(&v);
+  return static_cast<unsigned>(_mm_movemask_pd(q[0]) | _mm_movemask_pd(q[1]) << 2 |
+                               _mm_movemask_pd(q[2]) << 4 | _mm_movemask_pd(q[3]) << 6);
 #else
   unsigned bits = 0;
   for (int l = 0; l < lane_count; ++l) bits |= static_cast<unsigned>(v[l] & 1) << l;
@@ -88,11 +160,14 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
 
 // Bit l set where v[l] < limit and bit l of `within` is set.
 [[gnu::always_inline]] inline unsigned lanes_below(const Lanes& v, double limit, unsigned within) {
-#if defined(__AVX512F__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   // straight into a mask register (through LaneBits GCC ran each comparison
   // into a vector and back)
   return _mm512_mask_cmp_pd_mask(static_cast<__mmask8>(within), reinterpret_cast<const __m512d&>(v),
                                  _mm512_set1_pd(limit), _CMP_LT_OQ);
+#elif defined(CLOTHSIM_LANES_BY_REGISTER)
+  const Register l = broadcast(limit);
+  return mask_of([&](int r) { return less_than(registers_of(v)[r], l); }) & within;
 #else
   return lane_mask(v < limit) & within;
 #endif
@@ -100,9 +175,11 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
 
 // Bit l set where a[l] < b[l] (false with a NaN) and bit l of `within` is set.
 [[gnu::always_inline]] inline unsigned lanes_less(const Lanes& a, const Lanes& b, unsigned within) {
-#if defined(__AVX512F__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   return _mm512_mask_cmp_pd_mask(static_cast<__mmask8>(within), reinterpret_cast<const __m512d&>(a),
                                  reinterpret_cast<const __m512d&>(b), _CMP_LT_OQ);
+#elif defined(CLOTHSIM_LANES_BY_REGISTER)
+  return mask_of([&](int r) { return less_than(registers_of(a)[r], registers_of(b)[r]); }) & within;
 #else
   return lane_mask(a < b) & within;
 #endif
@@ -110,9 +187,11 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
 
 // Bit l set where v[l] != 0.0 (NaN included) and bit l of `within` is set.
 [[gnu::always_inline]] inline unsigned lanes_nonzero(const Lanes& v, unsigned within) {
-#if defined(__AVX512F__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   return _mm512_mask_cmp_pd_mask(static_cast<__mmask8>(within), reinterpret_cast<const __m512d&>(v),
                                  _mm512_setzero_pd(), _CMP_NEQ_UQ);
+#elif defined(CLOTHSIM_LANES_BY_REGISTER)
+  return mask_of([&](int r) { return not_equal(registers_of(v)[r], broadcast(0.0)); }) & within;
 #else
   return lane_mask(v != 0.0) & within;
 #endif
@@ -120,9 +199,11 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
 
 // Bit l set where v[l] == value and bit l of `within` is set.
 [[gnu::always_inline]] inline unsigned lanes_equal(const LaneBits& v, std::int64_t value, unsigned within) {
-#if defined(__AVX512F__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   return _mm512_mask_cmpeq_epi64_mask(static_cast<__mmask8>(within), reinterpret_cast<const __m512i&>(v),
                                       _mm512_set1_epi64(value));
+#elif defined(CLOTHSIM_LANES_BY_REGISTER)
+  return mask_of([&](int r) { return equal_int64(registers_of(v)[r], value); }) & within;
 #else
   return lane_mask(v == value) & within;
 #endif
@@ -133,10 +214,23 @@ inline unsigned lanes_before(int count) { return count >= lane_count ? 0xffu : (
 
 // a[l] where bit l of `mask` is set, b[l] elsewhere.
 [[gnu::always_inline]] inline Lanes lanes_where(unsigned mask, const Lanes& a, const Lanes& b) {
-#if defined(__AVX512F__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   const __m512d r = _mm512_mask_blend_pd(static_cast<__mmask8>(mask), reinterpret_cast<const __m512d&>(b),
                                          reinterpret_cast<const __m512d&>(a));
   return reinterpret_cast<const Lanes&>(r);
+#elif defined(CLOTHSIM_SIMD_AVX2)
+  return from_halves(
+      _mm256_blendv_pd(lower_half(b), lower_half(a), _mm256_castsi256_pd(half_mask(mask))),
+      _mm256_blendv_pd(upper_half(b), upper_half(a), _mm256_castsi256_pd(half_mask(mask >> 4))));
+#elif defined(__SSE2__)
+  Lanes r;
+  __m128d* out = reinterpret_cast<__m128d*>(&r);
+  for (int k = 0; k < 4; ++k) {
+    const unsigned two = mask >> (2 * k);
+    const __m128d m = _mm_castsi128_pd(_mm_set_epi64x(-std::int64_t(two >> 1 & 1), -std::int64_t(two & 1)));
+    out[k] = _mm_or_pd(_mm_and_pd(m, registers_of(a)[k]), _mm_andnot_pd(m, registers_of(b)[k]));
+  }
+  return r;
 #else
   Lanes r;
   for (int l = 0; l < lane_count; ++l) r[l] = mask >> l & 1 ? a[l] : b[l];
@@ -144,14 +238,39 @@ inline unsigned lanes_before(int count) { return count >= lane_count ? 0xffu : (
 #endif
 }
 
+// v where cond > 0.0, +0.0 elsewhere (NaN included): an AND with the
+// comparison, per register below AVX-512.
+inline double where_positive(double cond, double v) { return cond > 0.0 ? v : 0.0; }
+[[gnu::always_inline]] inline Lanes where_positive(const Lanes& cond, const Lanes& v) {
+#if defined(CLOTHSIM_SIMD_AVX512)
+  return cond > 0.0 ? v : Lanes{};
+#elif defined(CLOTHSIM_LANES_BY_REGISTER)
+  Lanes r;
+  Register* out = reinterpret_cast<Register*>(&r);
+  for (int k = 0; k < registers_per_vector; ++k)
+    out[k] = bits_and(registers_of(v)[k], less_than(broadcast(0.0), registers_of(cond)[k]));
+  return r;
+#else
+  return cond > 0.0 ? v : Lanes{};
+#endif
+}
+
 inline double square_root(double v) { return std::sqrt(v); }
 
 // Lane by lane, correctly rounded as std::sqrt.
 inline Lanes square_root(const Lanes& v) {
-#if defined(__AVX512F__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   // (the maskz form: GCC 12 warns of _mm512_sqrt_pd's undefined pass-through)
   const __m512d r = _mm512_maskz_sqrt_pd(0xff, reinterpret_cast<const __m512d&>(v));
   return reinterpret_cast<const Lanes&>(r);
+#elif defined(CLOTHSIM_SIMD_AVX2)
+  return from_halves(_mm256_sqrt_pd(lower_half(v)), _mm256_sqrt_pd(upper_half(v)));
+#elif defined(__SSE2__)
+  Lanes r;
+  const __m128d* q = reinterpret_cast<const __m128d*>(&v);
+  __m128d* out = reinterpret_cast<__m128d*>(&r);
+  for (int h = 0; h < 4; ++h) out[h] = _mm_sqrt_pd(q[h]);
+  return r;
 #else
   Lanes r;
   for (int l = 0; l < lane_count; ++l) r[l] = std::sqrt(v[l]);
@@ -162,10 +281,13 @@ inline Lanes square_root(const Lanes& v) {
 // Lanes first .. 7 of a, then lanes 0 .. first - 1 of b (0 <= first < 8):
 // eight consecutive values of two consecutive vectors.
 inline Lanes joined_lanes(const Lanes& a, const Lanes& b, int first) {
-#if defined(__AVX512F__)
+#if defined(CLOTHSIM_SIMD_AVX512)
   const __m512i index = _mm512_add_epi64(_mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0), _mm512_set1_epi64(first));
   const __m512d r = _mm512_permutex2var_pd(reinterpret_cast<const __m512d&>(a), index, reinterpret_cast<const __m512d&>(b));
   return reinterpret_cast<const Lanes&>(r);
+#elif defined(__GNUC__) && !defined(__clang__)
+  // (first is a constant where the kernels call this: GCC then picks the shuffles)
+  return __builtin_shuffle(a, b, LaneBits{0, 1, 2, 3, 4, 5, 6, 7} + first);
 #else
   Lanes r;
   for (int l = 0; l < lane_count; ++l) r[l] = l + first < lane_count ? a[l + first] : b[l + first - lane_count];
@@ -173,4 +295,4 @@ inline Lanes joined_lanes(const Lanes& a, const Lanes& b, int first) {
 #endif
 }
 
-}  // namespace clothsim
+CLOTHSIM_SIMD_END

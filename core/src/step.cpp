@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -13,13 +14,14 @@
 #include "clothsim/tearing.h"
 #include "point_self_collision.h"
 #include "provot.h"
+#include "simd_target.h"
 #include "verlet_kernels.h"
 #include "xpbd/xpbd_step.h"
 
+// The functions that are no kernel: once, in the baseline target's copy of
+// this file (simd_target.h), in namespace clothsim itself.
+#if defined(CLOTHSIM_SIMD_BASELINE)
 namespace clothsim {
-
-using namespace verlet_solver;
-
 namespace {
 
 // Grids smaller than this run on one thread: the barriers cost more than they save.
@@ -29,10 +31,6 @@ constexpr int parallel_threshold = 1024;
 // cores' caches, which costs more than a second thread saves on small grids
 // (measured in docs/performance.md).
 constexpr int auto_parallel_threshold = 20000;
-// Grids smaller than this sweep Provot's families along rows on one thread
-// too, when calm: the barriers between families cost more than the second
-// thread saves.
-constexpr int shared_rows_threshold = 10000;
 
 }  // namespace
 
@@ -43,7 +41,44 @@ int step_team_size(const ClothModel& model, const StepOptions& options) {
   return n >= auto_parallel_threshold ? default_thread_count() : 1;
 }
 
+Instability check_stability(const ClothModel& model, const ClothState& state) {
+  const double limit = std::max(model.width, model.height);
+  auto text = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return std::string(buf);
+  };
+  for (int i = 0; i < model.particle_count; ++i) {
+    const Vec3 p = state.get(i), last = state.get_last(i);
+    Instability bad{true, state.step_count, i, ""};
+    if (!p.allFinite()) {
+      bad.reason = "mass " + std::to_string(i) + " has a non-finite position";
+      return bad;
+    }
+    // hypot: no overflow to inf when the distance itself is finite
+    const double moved = std::hypot(p.x() - last.x(), p.y() - last.y(), p.z() - last.z());
+    if (!(moved <= limit)) {
+      bad.reason = "mass " + std::to_string(i) + " moved " + text(moved) + " m in one step, more than the cloth's size (" +
+                   text(limit) + " m)";
+      return bad;
+    }
+  }
+  return {};
+}
+
+}  // namespace clothsim
+#endif
+
+CLOTHSIM_SIMD_BEGIN
+
+using namespace verlet_solver;
+
 namespace {
+
+// Grids smaller than this sweep Provot's families along rows on one thread
+// too, when calm: the barriers between families cost more than the second
+// thread saves.
+constexpr int shared_rows_threshold = 10000;
 
 const Colliders no_colliders;  // for the one-stage entry points, which collide nothing
 
@@ -234,31 +269,6 @@ void collide_objects(const ClothModel& model, const Colliders& colliders, ClothS
   collide_range(model, colliders, state, state.time, state.time + dt, {0, model.particle_count});
 }
 
-Instability check_stability(const ClothModel& model, const ClothState& state) {
-  const double limit = std::max(model.width, model.height);
-  auto text = [](double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", v);
-    return std::string(buf);
-  };
-  for (int i = 0; i < model.particle_count; ++i) {
-    const Vec3 p = state.get(i), last = state.get_last(i);
-    Instability bad{true, state.step_count, i, ""};
-    if (!p.allFinite()) {
-      bad.reason = "mass " + std::to_string(i) + " has a non-finite position";
-      return bad;
-    }
-    // hypot: no overflow to inf when the distance itself is finite
-    const double moved = std::hypot(p.x() - last.x(), p.y() - last.y(), p.z() - last.z());
-    if (!(moved <= limit)) {
-      bad.reason = "mass " + std::to_string(i) + " moved " + text(moved) + " m in one step, more than the cloth's size (" +
-                   text(limit) + " m)";
-      return bad;
-    }
-  }
-  return {};
-}
-
 void simulate_steps(const ClothModel& model, const Colliders& colliders, const SimParams& params,
                     ClothState& state, StepWorkspace& ws, int steps, const StepOptions& options) {
   const StepContext c{model, colliders, params, state, ws};
@@ -278,7 +288,7 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
 
 void step(const ClothModel& model, const Colliders& colliders, const SimParams& params, ClothState& state,
           StepWorkspace& ws, const StepOptions& options) {
-  simulate_steps(model, colliders, params, state, ws, 1, options);
+  CLOTHSIM_SIMD_NS::simulate_steps(model, colliders, params, state, ws, 1, options);
 }
 
-}  // namespace clothsim
+CLOTHSIM_SIMD_END

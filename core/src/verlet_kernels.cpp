@@ -13,7 +13,8 @@
 #include "fused_forces.h"
 #include "step_formulas.h"
 
-namespace clothsim::verlet_solver {
+CLOTHSIM_SIMD_BEGIN
+namespace verlet_solver {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -328,4 +329,5 @@ void collide_range(const ClothModel& model, const Colliders& colliders, ClothSta
   });
 }
 
-}  // namespace clothsim::verlet_solver
+}  // namespace verlet_solver
+CLOTHSIM_SIMD_END

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+// xpbd_distance() (xpbd.h) is no kernel: once, in the baseline target's
+// copy of this file (simd_target.h), in namespace clothsim itself.
+#if defined(CLOTHSIM_SIMD_BASELINE)
 namespace clothsim {
 
 void xpbd_distance(Vec3& pa, Vec3& pb, double wa, double wb, double rest_length, double gain,
@@ -22,6 +25,10 @@ void xpbd_distance(Vec3& pa, Vec3& pb, double wa, double wb, double rest_length,
   pb += (wb / n) * shift * d;
 }
 
+}  // namespace clothsim
+#endif
+
+CLOTHSIM_SIMD_BEGIN
 namespace xpbd {
 namespace {
 
@@ -185,4 +192,4 @@ void sweep_all_families(const ClothModel& model, const ConstraintGains& gains, C
 }
 
 }  // namespace xpbd
-}  // namespace clothsim
+CLOTHSIM_SIMD_END

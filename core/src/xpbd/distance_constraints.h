@@ -7,8 +7,10 @@
 #include "clothsim/cloth_state.h"
 #include "clothsim/sim_params.h"
 #include "clothsim/xpbd.h"
+#include "../simd_target.h"
 
-namespace clothsim::xpbd {
+CLOTHSIM_SIMD_BEGIN
+namespace xpbd {
 
 // What one substep's constraint sweeps need besides the cloth.
 struct ConstraintGains {
@@ -45,4 +47,5 @@ void pull_tethers(ClothState& state, const XpbdWorkspace& ws, int begin, int end
 void sweep_all_families(const ClothModel& model, const ConstraintGains& gains, ClothState& state,
                         double* scratch);
 
-}  // namespace clothsim::xpbd
+}  // namespace xpbd
+CLOTHSIM_SIMD_END

@@ -26,6 +26,16 @@ bool xpbd_contact(Vec3& pi, Vec3& pj, const Vec3& pi0, const Vec3& pj0, double w
   return true;
 }
 
+XpbdContactRule xpbd_contact_rule(const ClothModel& model) {
+  const double spacing_x = model.width / std::max(1, model.num_width_points - 1);
+  const double spacing_y = model.height / std::max(1, model.num_height_points - 1);
+  XpbdContactRule rule;
+  rule.distance = std::max(2.0 * model.thickness, 0.9 * std::min(spacing_x, spacing_y));
+  rule.margin = rule.distance;
+  rule.max_move = 0.5 * rule.distance;
+  return rule;
+}
+
 namespace xpbd {
 namespace {
 
@@ -76,8 +86,8 @@ bool neighbours_still_valid(const ClothState& state, const XpbdWorkspace& ws, co
   return 4.0 * farthest2 <= rule.margin * rule.margin || (hi - lo).squaredNorm() <= rule.margin * rule.margin;
 }
 
-void build_neighbours(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
-                      XpbdWorkspace& ws) {
+void sort_into_cells(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
+                     XpbdWorkspace& ws, int threads) {
   const int n = model.particle_count;
   const double reach = rule.distance + rule.margin;
   const std::uint32_t buckets = std::bit_ceil(static_cast<std::uint32_t>(2 * n));
@@ -87,6 +97,9 @@ void build_neighbours(const ClothModel& model, const ClothState& state, const Xp
   ws.entry_cell.resize(n);
   ws.mass_cell.resize(n);
   ws.entry_position.resize(n);
+  ws.has_neighbours.resize(n);
+  for (int axis = 0; axis < 3; ++axis) ws.built_at[axis].resize(n);
+  if (ws.thread_pairs.size() < static_cast<std::size_t>(threads)) ws.thread_pairs.resize(threads);
   const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
   // counting sort of the masses by bucket: counts, their running sums (each
   // bucket's end), then each mass placed just below its bucket's end, which
@@ -102,21 +115,26 @@ void build_neighbours(const ClothModel& model, const ClothState& state, const Xp
     ws.entry_cell[slot] = pack(ws.mass_cell[i]);
     ws.entry_position[slot] = {x[i], y[i], z[i]};
   }
-  // each mass against its own cell's later masses and every mass of the 13
-  // cells of the forward half of its 3 x 3 x 3 block: each pair once
-  ws.pair_key.clear();
+}
+
+void find_pairs(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws,
+                int thread, int begin, int end) {
+  const double reach = rule.distance + rule.margin, reach2 = reach * reach;
+  const std::uint32_t mask = static_cast<std::uint32_t>(ws.cell_start.size() - 2);
   const int width = model.num_width_points;
-  const double reach2 = reach * reach;
-  // in bucket order: neighbouring masses look up the same buckets one after another
-  for (int entry = 0; entry < n; ++entry) {
-    const int i = static_cast<int>(ws.cell_entries[entry]);
+  const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
+  std::vector<std::uint64_t>& out = ws.thread_pairs[thread];
+  out.clear();
+  // each mass against every mass of its 3 x 3 x 3 block of cells, keeping
+  // the later ones (j > i), sorted: the masses in index order then give the
+  // whole list in (i, j) order with no sort of it
+  for (int i = begin; i < end; ++i) {
     const Cell c = ws.mass_cell[i];
     const double xi = x[i], yi = y[i], zi = z[i];
-    for (int k = 0; k < 14; ++k) {
-      // cell 13 of the block is its centre; 14 .. 26 the forward half
-      const int m = 13 + k;
-      const int ox = m % 3 - 1, oy = m / 3 % 3 - 1, oz = m / 9 - 1;
-      const Cell nc{c.x + ox, c.y + oy, c.z + oz};
+    const std::size_t first = out.size();
+    bool near = false;
+    for (int m = 0; m < 27; ++m) {
+      const Cell nc{c.x + m % 3 - 1, c.y + m / 3 % 3 - 1, c.z + m / 9 - 1};
       const std::uint64_t key = pack(nc);
       const std::uint32_t b = bucket_of(nc, mask);
       for (std::uint32_t e = ws.cell_start[b]; e < ws.cell_start[b + 1]; ++e) {
@@ -125,31 +143,55 @@ void build_neighbours(const ClothModel& model, const ClothState& state, const Xp
         const double dx = xi - q[0], dy = yi - q[1], dz = zi - q[2];
         if (dx * dx + dy * dy + dz * dz >= reach2 || ws.entry_cell[e] != key) continue;
         const int j = static_cast<int>(ws.cell_entries[e]);
-        if (k == 0 && j <= i) continue;
-        const int lo = std::min(i, j), hi = std::max(i, j);
         // grid neighbours (one row or column apart) are held by their springs
-        if (std::abs(lo % width - hi % width) <= 1 && hi / width - lo / width <= 1) continue;
-        ws.pair_key.push_back(static_cast<std::uint64_t>(lo) << 32 | static_cast<std::uint32_t>(hi));
+        if (std::abs(i % width - j % width) <= 1 && std::abs(i / width - j / width) <= 1) continue;
+        near = true;
+        if (j > i) out.push_back(static_cast<std::uint64_t>(i) << 32 | static_cast<std::uint32_t>(j));
       }
     }
+    std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
+    ws.has_neighbours[i] = near;
+    for (int axis = 0; axis < 3; ++axis) ws.built_at[axis][i] = state.position[axis][i];
   }
-  // in order of (i, j), so the contacts' order, and the bits, depend only on which pairs are listed
-  std::sort(ws.pair_key.begin(), ws.pair_key.end());
-  ws.pair_i.resize(ws.pair_key.size());
-  ws.pair_j.resize(ws.pair_key.size());
-  ws.pair_distance.resize(ws.pair_key.size());
-  ws.has_neighbours.assign(n, 0);
-  for (std::size_t k = 0; k < ws.pair_key.size(); ++k) {
-    const int i = static_cast<int>(ws.pair_key[k] >> 32), j = static_cast<int>(ws.pair_key[k] & 0xffffffffu);
-    ws.pair_i[k] = i;
-    ws.pair_j[k] = j;
+}
+
+void size_pair_list(XpbdWorkspace& ws, int threads) {
+  std::size_t total = 0;
+  ws.thread_pairs_at.resize(threads + 1);
+  for (int t = 0; t < threads; ++t) {
+    ws.thread_pairs_at[t] = total;
+    total += ws.thread_pairs[t].size();
+  }
+  ws.thread_pairs_at[threads] = total;
+  ws.pair_i.resize(total);
+  ws.pair_j.resize(total);
+  ws.pair_distance.resize(total);
+}
+
+void write_pairs(const ClothModel& model, const XpbdContactRule& rule, XpbdWorkspace& ws, int thread) {
+  const std::vector<std::uint64_t>& mine = ws.thread_pairs[thread];
+  const std::size_t at = ws.thread_pairs_at[thread];
+  for (std::size_t k = 0; k < mine.size(); ++k) {
+    const int i = static_cast<int>(mine[k] >> 32), j = static_cast<int>(mine[k] & 0xffffffffu);
+    ws.pair_i[at + k] = i;
+    ws.pair_j[at + k] = j;
     const double rest = (model.rest_position[i] - model.rest_position[j]).norm();
-    ws.pair_distance[k] = std::min(rule.distance, rest);
-    ws.has_neighbours[i] = ws.has_neighbours[j] = 1;
+    ws.pair_distance[at + k] = std::min(rule.distance, rest);
   }
-  for (int axis = 0; axis < 3; ++axis) ws.built_at[axis] = state.position[axis];
+}
+
+void finish_build(XpbdWorkspace& ws) {
   ws.built = true;
   ++ws.builds;
+}
+
+void build_neighbours(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
+                      XpbdWorkspace& ws) {
+  sort_into_cells(model, state, rule, ws, 1);
+  find_pairs(model, state, rule, ws, 0, 0, model.particle_count);
+  size_pair_list(ws, 1);
+  write_pairs(model, rule, ws, 0);
+  finish_build(ws);
 }
 
 void project_contacts(const ClothModel& model, ClothState& state, const XpbdWorkspace& ws, double friction) {

@@ -13,8 +13,12 @@
 #include "distance_constraints.h"
 #include "self_contacts.h"
 
-namespace clothsim {
+CLOTHSIM_SIMD_BEGIN
 namespace {
+
+// The self-contacts are no kernel (simd_target.h): their functions are
+// those of namespace clothsim itself, not of this target's.
+namespace contacts = ::clothsim::xpbd;
 
 // What every stage reads: the step's inputs and the solver's scratch.
 struct XpbdContext {
@@ -27,7 +31,20 @@ struct XpbdContext {
   xpbd::ConstraintGains gains;
   xpbd::ConstraintGains limit_only;  // gain 0: only the 10% limit
   bool self_collision;
+  bool& rebuild;  // the self-contact stage's decision, shared by the team
 };
+
+// The neighbour list built at the state's positions by the whole team
+// (self_contacts.h's steps), the same list whatever the thread count.
+void build_neighbours(const XpbdContext& c, StageTeam& team) {
+  XpbdWorkspace& xws = c.ws.xpbd;
+  team.serial([&] { contacts::sort_into_cells(c.model, c.state, c.rule, xws, team.size()); });
+  const Range mine = team.share(c.model.particle_count);
+  contacts::find_pairs(c.model, c.state, c.rule, xws, team.thread(), mine.begin, mine.end);
+  team.serial([&] { contacts::size_pair_list(xws, team.size()); });
+  contacts::write_pairs(c.model, c.rule, xws, team.thread());
+  team.serial([&] { contacts::finish_build(xws); });
+}
 
 // Damped Verlet under gravity and wind alone over masses r, into
 // last_position (swapped after): where the constraints start from. A mass
@@ -86,9 +103,10 @@ bool frame_start(const XpbdContext& c) {
 // frame starts with the neighbour list of its first state, so a frame
 // depends on that state alone (the viewer's history restores no list)
 void predict_stage(const XpbdContext& c, StageTeam& team) {
-  if (c.self_collision && frame_start(c))
-    team.end_stage(c.ws.profile.self_collision,
-                   [&] { xpbd::build_neighbours(c.model, c.state, c.rule, c.ws.xpbd); });
+  if (c.self_collision && frame_start(c)) {
+    build_neighbours(c, team);
+    team.end_stage(c.ws.profile.self_collision);
+  }
   if (c.params.wind.enabled()) team.serial([&] { accumulate_wind_forces(c.model, c.params, c.state, c.ws); });
   predict(c, team.share(c.model.particle_count));
   team.end_stage(c.ws.profile.forces, [&] {
@@ -110,12 +128,10 @@ void springs_stage(const XpbdContext& c, StageTeam& team) {
 // masses have moved too far apart for it to hold every contact
 void self_contact_stage(const XpbdContext& c, StageTeam& team) {
   if (!c.self_collision) return;
-  team.end_stage(c.ws.profile.self_collision, [&] {
-    XpbdWorkspace& xws = c.ws.xpbd;
-    if (!xpbd::neighbours_still_valid(c.state, xws, c.rule))
-      xpbd::build_neighbours(c.model, c.state, c.rule, xws);
-    xpbd::project_contacts(c.model, c.state, xws, c.params.self_friction);
-  });
+  team.serial([&] { c.rebuild = !contacts::neighbours_still_valid(c.state, c.ws.xpbd, c.rule); });
+  if (c.rebuild) build_neighbours(c, team);
+  team.end_stage(c.ws.profile.self_collision,
+                 [&] { contacts::project_contacts(c.model, c.state, c.ws.xpbd, c.params.self_friction); });
 }
 
 // out of the colliders, at their poses over the substep
@@ -144,20 +160,11 @@ void size_workspace(const ClothModel& model, int threads, XpbdWorkspace& ws) {
 
 }  // namespace
 
-XpbdContactRule xpbd_contact_rule(const ClothModel& model) {
-  const double spacing_x = model.width / std::max(1, model.num_width_points - 1);
-  const double spacing_y = model.height / std::max(1, model.num_height_points - 1);
-  XpbdContactRule rule;
-  rule.distance = std::max(2.0 * model.thickness, 0.9 * std::min(spacing_x, spacing_y));
-  rule.margin = rule.distance;
-  rule.max_move = 0.5 * rule.distance;
-  return rule;
-}
-
 void xpbd_simulate_steps(const ClothModel& model, const Colliders& colliders, const SimParams& params,
                          ClothState& state, StepWorkspace& ws, int steps, const StepOptions& options) {
   const int threads = step_team_size(model, options);
   size_workspace(model, threads, ws.xpbd);
+  bool rebuild = false;
   const XpbdContext c{model,
                       colliders,
                       params,
@@ -166,7 +173,8 @@ void xpbd_simulate_steps(const ClothModel& model, const Colliders& colliders, co
                       xpbd_contact_rule(model),
                       xpbd::constraint_gains(model, params),
                       {},
-                      params.self_collision != SelfCollisionMode::off};
+                      params.self_collision != SelfCollisionMode::off,
+                      rebuild};
   StageTeam::run(threads, [&](StageTeam& team) {
     for (int s = 0; s < steps; ++s) {
       predict_stage(c, team);
@@ -178,4 +186,4 @@ void xpbd_simulate_steps(const ClothModel& model, const Colliders& colliders, co
   });
 }
 
-}  // namespace clothsim
+CLOTHSIM_SIMD_END
