@@ -303,7 +303,7 @@ Scene pinned2_with(const std::string& keys, const std::string& source = "inline.
 TEST(XpbdScene, SolverKeyPicksTheSolverAndItsDefaultSteps) {
   const Scene s = pinned2_with(R"("solver": "xpbd")");
   EXPECT_EQ(s.params.solver, Solver::xpbd);
-  EXPECT_EQ(s.params.simulation_steps, xpbd_default_substeps);
+  EXPECT_EQ(s.params.simulation_steps, xpbd_min_substeps);
   EXPECT_EQ(s.params.damping_steps, 30);
   const Scene t = pinned2_with(R"("solver": "xpbd", "simulation_steps": 7)");
   EXPECT_EQ(t.params.simulation_steps, 7);
@@ -313,7 +313,29 @@ TEST(XpbdScene, SolverKeyPicksTheSolverAndItsDefaultSteps) {
   EXPECT_EQ(u.params.solver, Solver::verlet);
   EXPECT_EQ(u.params.simulation_steps, 30);
   use_solver(u, Solver::xpbd);
-  EXPECT_EQ(u.params.simulation_steps, xpbd_default_substeps);
+  EXPECT_EQ(u.params.simulation_steps, xpbd_min_substeps);
+}
+
+// A substep moves a mass at 4 m/s at most max_move = distance / 2: 4 / 90
+// = 0.0444 m a frame over max_move, rounded up, at least 10.
+TEST(XpbdScene, FineAndThinClothsGetMoreDefaultSubsteps) {
+  ClothSpec cloth;  // 1 m, 50 x 50, thickness 0.0095: distance 0.019, max_move 0.0095: 4.7 -> 10
+  EXPECT_EQ(xpbd_default_substeps(cloth, 90), 10);
+  cloth.num_width_points = cloth.num_height_points = 200;
+  cloth.thickness = 0.0095 * 50 / 200;  // distance 2 thickness = 0.00475 (0.9 / 199 = 0.00452 is less)
+  EXPECT_EQ(xpbd_default_substeps(cloth, 90), 19);  // 0.0444 / 0.002375 = 18.7
+  EXPECT_EQ(xpbd_default_substeps(cloth, 30), 57);  // 0.1333 / 0.002375 = 56.1
+  cloth.thickness = 0.0;  // distance 0.9 / 199 = 0.004523, max_move 0.002261
+  EXPECT_EQ(xpbd_default_substeps(cloth, 90), 20);  // 19.66
+  Scene fine = test::shipped_scene("selfCollision.json");
+  fine.cloth.num_width_points = fine.cloth.num_height_points = 200;
+  fine.cloth.thickness = 0.0095 * 50 / 200;
+  use_solver(fine, Solver::xpbd);
+  EXPECT_EQ(fine.params.simulation_steps, 19);
+  fine.sets_simulation_steps = true;  // a scene's own steps stay
+  fine.params.simulation_steps = 7;
+  use_solver(fine, Solver::xpbd);
+  EXPECT_EQ(fine.params.simulation_steps, 7);
 }
 
 TEST(XpbdScene, AnUnknownSolverNamesTheFileAndKey) {

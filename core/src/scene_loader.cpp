@@ -503,7 +503,8 @@ Scene parse_scene(std::string_view json_text, const std::string& source) {
 
 void use_solver(Scene& scene, Solver solver) {
   scene.params.solver = solver;
-  if (!scene.sets_simulation_steps) scene.params.simulation_steps = default_simulation_steps(solver);
+  if (!scene.sets_simulation_steps)
+    scene.params.simulation_steps = default_simulation_steps(solver, scene.cloth, scene.params.frames_per_sec);
 }
 
 Scene load_scene(const std::filesystem::path& path) {

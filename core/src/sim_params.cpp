@@ -16,7 +16,9 @@ std::optional<Solver> solver_from_name(std::string_view name) {
   return std::nullopt;
 }
 
-int default_simulation_steps(Solver solver) { return solver == Solver::xpbd ? xpbd_default_substeps : 30; }
+int default_simulation_steps(Solver solver, const ClothSpec& cloth, int frames_per_sec) {
+  return solver == Solver::xpbd ? xpbd_default_substeps(cloth, frames_per_sec) : 30;
+}
 
 double SimParams::velocity_kept_per_step() const {
   const double keep = 1.0 - damping / 100.0;

@@ -430,7 +430,7 @@ TEST_F(HeadlessReliability, TheXpbdSolverTakesTheFoldWithoutTheWarning) {
   EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
   const nlohmann::json summary = nlohmann::json::parse(r.out);
   EXPECT_EQ(summary["solver"], "xpbd");
-  EXPECT_EQ(summary["steps"], 10);  // the xpbd solver's substeps: the scene sets none
+  EXPECT_EQ(summary["steps"], 19);  // the xpbd solver's substeps for this fine, thin cloth: the scene sets none
   EXPECT_EQ(summary["edges_through_triangles"], 0);
 }
 

@@ -19,8 +19,10 @@ enum class SelfCollisionMode : std::uint8_t {
 enum class Solver : std::uint8_t { verlet = 0, xpbd = 1 };
 const char* solver_name(Solver solver);
 std::optional<Solver> solver_from_name(std::string_view name);
-// Steps per frame where a scene sets no simulation_steps.
-int default_simulation_steps(Solver solver);
+// Steps per frame where a scene sets no simulation_steps, for a cloth shown
+// at frames_per_sec: 30 for the verlet solver, xpbd_default_substeps() for xpbd.
+struct ClothSpec;
+int default_simulation_steps(Solver solver, const ClothSpec& cloth, int frames_per_sec);
 
 // The air the cloth moves through (docs/wind.md). A mean flow
 // speed * direction plus turbulence: smooth gusts carried along by the mean

@@ -16,8 +16,13 @@
 namespace clothsim {
 
 // Steps per frame the xpbd solver takes where a scene sets no
-// simulation_steps (docs/solvers.md has the quality it gives).
-inline constexpr int xpbd_default_substeps = 10;
+// simulation_steps: at least xpbd_min_substeps, and enough that a mass at
+// xpbd_reference_speed moves at most the contact rule's max_move in one
+// substep, so a fine or thin cloth gets more (docs/solvers.md has the
+// quality they give).
+inline constexpr int xpbd_min_substeps = 10;
+inline constexpr double xpbd_reference_speed = 4.0;  // m/s: a fall of 0.8 m
+int xpbd_default_substeps(const ClothSpec& cloth, int frames_per_sec);
 
 // How the xpbd solver keeps the cloth off itself (docs/solvers.md).
 struct XpbdContactRule {
@@ -33,6 +38,8 @@ struct XpbdContactRule {
 // max_move = distance / 2, so two masses close in by at most one distance a
 // substep and no contact is stepped over.
 XpbdContactRule xpbd_contact_rule(const ClothModel& model);
+// The same rule for a cloth not built yet.
+XpbdContactRule xpbd_contact_rule(const ClothSpec& cloth);
 
 // What the xpbd solver keeps between substeps: its neighbour list and the
 // positions it was built at. Sized on the first xpbd step; no allocation
@@ -54,10 +61,10 @@ struct XpbdWorkspace {
   std::vector<std::uint32_t> cell_start, cell_entries;
   std::vector<std::uint64_t> entry_cell;
   std::vector<std::array<double, 3>> entry_position;
-  // each thread's pairs (i << 32 | j) for its masses i, in (i, j) order,
-  // and where they start in the list
+  // each thread's pairs (i << 32 | j) found in a build, and where each i's
+  // pairs start in the list (and a cursor for filling it)
   std::vector<std::vector<std::uint64_t>> thread_pairs;
-  std::vector<std::size_t> thread_pairs_at;
+  std::vector<std::size_t> pair_start, pair_fill;
   // tethers (long-range attachments): for mass i, tether_pin[k] and
   // tether_length[k] for k in [tether_start[i], tether_start[i + 1]);
   // made again when the pins change

@@ -26,14 +26,32 @@ bool xpbd_contact(Vec3& pi, Vec3& pj, const Vec3& pi0, const Vec3& pj0, double w
   return true;
 }
 
-XpbdContactRule xpbd_contact_rule(const ClothModel& model) {
-  const double spacing_x = model.width / std::max(1, model.num_width_points - 1);
-  const double spacing_y = model.height / std::max(1, model.num_height_points - 1);
+namespace {
+
+XpbdContactRule contact_rule(double width, double height, int nw, int nh, double thickness) {
+  const double spacing_x = width / std::max(1, nw - 1), spacing_y = height / std::max(1, nh - 1);
   XpbdContactRule rule;
-  rule.distance = std::max(2.0 * model.thickness, 0.9 * std::min(spacing_x, spacing_y));
+  rule.distance = std::max(2.0 * thickness, 0.9 * std::min(spacing_x, spacing_y));
   rule.margin = rule.distance;
   rule.max_move = 0.5 * rule.distance;
   return rule;
+}
+
+}  // namespace
+
+XpbdContactRule xpbd_contact_rule(const ClothModel& model) {
+  return contact_rule(model.width, model.height, model.num_width_points, model.num_height_points, model.thickness);
+}
+
+XpbdContactRule xpbd_contact_rule(const ClothSpec& cloth) {
+  return contact_rule(cloth.width, cloth.height, cloth.num_width_points, cloth.num_height_points, cloth.thickness);
+}
+
+int xpbd_default_substeps(const ClothSpec& cloth, int frames_per_sec) {
+  const double per_frame = xpbd_reference_speed / std::max(1, frames_per_sec);  // m
+  const double needed = std::ceil(per_frame / xpbd_contact_rule(cloth).max_move);
+  // a degenerate cloth (no thickness, one point) has no finite need
+  return needed > xpbd_min_substeps && needed < 1000 ? static_cast<int>(needed) : xpbd_min_substeps;
 }
 
 namespace xpbd {
@@ -125,15 +143,14 @@ void find_pairs(const ClothModel& model, const ClothState& state, const XpbdCont
   const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
   std::vector<std::uint64_t>& out = ws.thread_pairs[thread];
   out.clear();
-  // each mass against every mass of its 3 x 3 x 3 block of cells, keeping
-  // the later ones (j > i), sorted: the masses in index order then give the
-  // whole list in (i, j) order with no sort of it
+  // each mass against its own cell's later masses (by index) and every mass
+  // of the 13 cells of the forward half of its 3 x 3 x 3 block: each pair once
   for (int i = begin; i < end; ++i) {
     const Cell c = ws.mass_cell[i];
     const double xi = x[i], yi = y[i], zi = z[i];
-    const std::size_t first = out.size();
-    bool near = false;
-    for (int m = 0; m < 27; ++m) {
+    for (int k = 0; k < 14; ++k) {
+      // cell 13 of the block is its centre; 14 .. 26 the forward half
+      const int m = 13 + k;
       const Cell nc{c.x + m % 3 - 1, c.y + m / 3 % 3 - 1, c.z + m / 9 - 1};
       const std::uint64_t key = pack(nc);
       const std::uint32_t b = bucket_of(nc, mask);
@@ -143,40 +160,54 @@ void find_pairs(const ClothModel& model, const ClothState& state, const XpbdCont
         const double dx = xi - q[0], dy = yi - q[1], dz = zi - q[2];
         if (dx * dx + dy * dy + dz * dz >= reach2 || ws.entry_cell[e] != key) continue;
         const int j = static_cast<int>(ws.cell_entries[e]);
+        if (k == 0 && j <= i) continue;
         // grid neighbours (one row or column apart) are held by their springs
         if (std::abs(i % width - j % width) <= 1 && std::abs(i / width - j / width) <= 1) continue;
-        near = true;
-        if (j > i) out.push_back(static_cast<std::uint64_t>(i) << 32 | static_cast<std::uint32_t>(j));
+        const int lo = std::min(i, j), hi = std::max(i, j);
+        out.push_back(static_cast<std::uint64_t>(lo) << 32 | static_cast<std::uint32_t>(hi));
       }
     }
-    std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());
-    ws.has_neighbours[i] = near;
     for (int axis = 0; axis < 3; ++axis) ws.built_at[axis][i] = state.position[axis][i];
   }
 }
 
-void size_pair_list(XpbdWorkspace& ws, int threads) {
+void gather_pairs(XpbdWorkspace& ws, int threads) {
+  const std::size_t n = ws.has_neighbours.size();
   std::size_t total = 0;
-  ws.thread_pairs_at.resize(threads + 1);
-  for (int t = 0; t < threads; ++t) {
-    ws.thread_pairs_at[t] = total;
-    total += ws.thread_pairs[t].size();
-  }
-  ws.thread_pairs_at[threads] = total;
+  for (int t = 0; t < threads; ++t) total += ws.thread_pairs[t].size();
   ws.pair_i.resize(total);
   ws.pair_j.resize(total);
   ws.pair_distance.resize(total);
+  // a counting sort by i: each i's pairs counted, the running sums (where
+  // each i's pairs end), then each pair placed just below its i's end,
+  // which leaves pair_start[i] at i's first pair
+  ws.pair_start.assign(n + 1, 0);
+  for (int t = 0; t < threads; ++t)
+    for (std::uint64_t key : ws.thread_pairs[t]) ++ws.pair_start[(key >> 32) + 1];
+  for (std::size_t i = 1; i <= n; ++i) ws.pair_start[i] += ws.pair_start[i - 1];
+  std::fill(ws.has_neighbours.begin(), ws.has_neighbours.end(), 0);
+  ws.pair_fill.assign(ws.pair_start.begin(), ws.pair_start.end() - 1);
+  for (int t = 0; t < threads; ++t)
+    for (std::uint64_t key : ws.thread_pairs[t]) {
+      const auto i = static_cast<std::size_t>(key >> 32);
+      const auto j = static_cast<int>(key & 0xffffffffu);
+      const std::size_t at = ws.pair_fill[i]++;
+      ws.pair_i[at] = static_cast<int>(i);
+      ws.pair_j[at] = j;
+      ws.has_neighbours[i] = ws.has_neighbours[j] = 1;
+    }
 }
 
-void write_pairs(const ClothModel& model, const XpbdContactRule& rule, XpbdWorkspace& ws, int thread) {
-  const std::vector<std::uint64_t>& mine = ws.thread_pairs[thread];
-  const std::size_t at = ws.thread_pairs_at[thread];
-  for (std::size_t k = 0; k < mine.size(); ++k) {
-    const int i = static_cast<int>(mine[k] >> 32), j = static_cast<int>(mine[k] & 0xffffffffu);
-    ws.pair_i[at + k] = i;
-    ws.pair_j[at + k] = j;
-    const double rest = (model.rest_position[i] - model.rest_position[j]).norm();
-    ws.pair_distance[at + k] = std::min(rule.distance, rest);
+void order_pairs(const ClothModel& model, const XpbdContactRule& rule, XpbdWorkspace& ws, int begin, int end) {
+  // each i's pairs by j: the list in (i, j) order, whatever the threads found first
+  for (int i = begin; i < end; ++i) {
+    const std::size_t first = ws.pair_start[i], last = ws.pair_start[i + 1];
+    std::sort(ws.pair_j.begin() + static_cast<std::ptrdiff_t>(first),
+              ws.pair_j.begin() + static_cast<std::ptrdiff_t>(last));
+    for (std::size_t k = first; k < last; ++k) {
+      const double rest = (model.rest_position[i] - model.rest_position[ws.pair_j[k]]).norm();
+      ws.pair_distance[k] = std::min(rule.distance, rest);
+    }
   }
 }
 
@@ -189,8 +220,8 @@ void build_neighbours(const ClothModel& model, const ClothState& state, const Xp
                       XpbdWorkspace& ws) {
   sort_into_cells(model, state, rule, ws, 1);
   find_pairs(model, state, rule, ws, 0, 0, model.particle_count);
-  size_pair_list(ws, 1);
-  write_pairs(model, rule, ws, 0);
+  gather_pairs(ws, 1);
+  order_pairs(model, rule, ws, 0, model.particle_count);
   finish_build(ws);
 }
 

@@ -26,14 +26,15 @@ void build_neighbours(const ClothModel& model, const ClothState& state, const Xp
 // 1 (one thread): the masses sorted into cells of the hash grid, scratch sized for `threads`.
 void sort_into_cells(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
                      XpbdWorkspace& ws, int threads);
-// 2 (each thread its share of the masses): the pairs (i, j > i) of masses
-// i in [begin, end), into the thread's own buffer; each mass's has_neighbours and built_at.
+// 2 (each thread its share of the masses): the pairs found from masses
+// [begin, end), each pair once, into the thread's own buffer; their built_at.
 void find_pairs(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws,
                 int thread, int begin, int end);
-// 3 (one thread): the list sized for every thread's pairs, in thread order.
-void size_pair_list(XpbdWorkspace& ws, int threads);
-// 4 (each thread): its pairs written into the list, with their contact distances.
-void write_pairs(const ClothModel& model, const XpbdContactRule& rule, XpbdWorkspace& ws, int thread);
+// 3 (one thread): every thread's pairs into the list, grouped by i; has_neighbours.
+void gather_pairs(XpbdWorkspace& ws, int threads);
+// 4 (each thread its share of the masses): the pairs of i in [begin, end)
+// ordered by j, with their contact distances.
+void order_pairs(const ClothModel& model, const XpbdContactRule& rule, XpbdWorkspace& ws, int begin, int end);
 // 5 (one thread): the list marked built.
 void finish_build(XpbdWorkspace& ws);
 

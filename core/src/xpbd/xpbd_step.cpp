@@ -41,8 +41,8 @@ void build_neighbours(const XpbdContext& c, StageTeam& team) {
   team.serial([&] { contacts::sort_into_cells(c.model, c.state, c.rule, xws, team.size()); });
   const Range mine = team.share(c.model.particle_count);
   contacts::find_pairs(c.model, c.state, c.rule, xws, team.thread(), mine.begin, mine.end);
-  team.serial([&] { contacts::size_pair_list(xws, team.size()); });
-  contacts::write_pairs(c.model, c.rule, xws, team.thread());
+  team.serial([&] { contacts::gather_pairs(xws, team.size()); });
+  contacts::order_pairs(c.model, c.rule, xws, mine.begin, mine.end);
   team.serial([&] { contacts::finish_build(xws); });
 }
 
