@@ -70,9 +70,11 @@ set_source_files_properties(stability_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-m
 
 # The clothsim binary under each SIMD target, and on emulated AVX2 and SSE4.2
 # processors (qemu-user; skipped without it): the same bits everywhere.
+# Labelled slow: the sanitizer suite leaves it out (qemu-user running an
+# AddressSanitizer binary maps its whole shadow memory: over 20 GB).
 add_test(NAME simd_targets_test COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/simd_targets_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(simd_targets_test PROPERTIES
-  ENVIRONMENT "${TEST_ENV}" LABELS core TIMEOUT 600 SKIP_RETURN_CODE 77)
+  ENVIRONMENT "${TEST_ENV}" LABELS slow TIMEOUT 600 SKIP_RETURN_CODE 77)
 
 add_library(test_support STATIC test_support.cpp reference_step.cpp)
 target_include_directories(test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
