@@ -14,18 +14,24 @@ option(CLOTHSIM_BUILD_BENCH "Build the benchmarks" ON)
 option(CLOTHSIM_NATIVE "Compile for this machine's CPU (-march=native) when the compiler supports it" ON)
 option(CLOTHSIM_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(CLOTHSIM_BUILD_PYTHON "Build the Python module when python3-dev and pybind11 are installed" ON)
+# The browser build (emcmake cmake; docs/web.md): the core and the viewer to WebAssembly.
+option(CLOTHSIM_WEB "Build the viewer page for the browser (under emcmake)" OFF)
 
 include(CheckCXXCompilerFlag)
 if(CLOTHSIM_NATIVE)
   check_cxx_compiler_flag(-march=native CLOTHSIM_HAS_MARCH_NATIVE)
 endif()
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(nlohmann_json 3.10 REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(OpenMP REQUIRED COMPONENTS CXX)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+if(CLOTHSIM_WEB)
+  include(cmake/web_dependencies.cmake)  # the same targets from Debian's headers, for emscripten
+else()
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  find_package(nlohmann_json 3.10 REQUIRED)
+  find_package(CLI11 REQUIRED)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+endif()
 include(GNUInstallDirs)
 
 # Warnings and optimisation shared by every target of the project.
@@ -60,6 +66,12 @@ add_custom_command(OUTPUT ${CLOTHSIM_DATA_STAMP}
 add_custom_target(clothsim_data ALL DEPENDS ${CLOTHSIM_DATA_STAMP})
 
 add_subdirectory(core)
+if(CLOTHSIM_WEB)
+  add_subdirectory(texture_generator)
+  add_subdirectory(viewer)
+  add_subdirectory(web)  # the page, its data and the node driver; nothing else is built for the web
+  return()
+endif()
 if(CLOTHSIM_BUILD_VIEWER)
   add_subdirectory(texture_generator)  # writes build/textures/
   add_subdirectory(viewer)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages clothsim needs to build, test and run.
-# Usage: scripts/install-deps.sh [build|test|all]  (default: all)
+# Usage: scripts/install-deps.sh [build|test|web|all]  (default: all)
 set -euo pipefail
 what="${1:-all}"
 
@@ -12,8 +12,19 @@ build_pkgs=(cmake g++ make pkg-config libeigen3-dev nlohmann-json3-dev libcli11-
 test_pkgs=(libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri
   libglx-mesa0 clang libclang-rt-14-dev python3-pytest blender)
 
-pkgs=("${build_pkgs[@]}")
-[ "$what" = build ] || pkgs+=("${test_pkgs[@]}")
+# the browser page (scripts/build-web.sh) and its tests (scripts/test-web.sh):
+# emscripten and node, the header-only libraries it compiles against, ImGui's
+# version (its sources come from the source package), the headless browser
+web_pkgs=(emscripten nodejs libeigen3-dev nlohmann-json3-dev libstb-dev libimgui-dev dpkg-dev xz-utils
+  chromium-headless-shell python3)
+
+case "$what" in
+  build) pkgs=("${build_pkgs[@]}") ;;
+  test) pkgs=("${build_pkgs[@]}" "${test_pkgs[@]}") ;;
+  web) pkgs=("${web_pkgs[@]}") ;;
+  all) pkgs=("${build_pkgs[@]}" "${test_pkgs[@]}" "${web_pkgs[@]}") ;;
+  *) echo "install-deps.sh: unknown group '$what' (build, test, web or all)" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${pkgs[@]}"; do

@@ -1,4 +1,3 @@
-#version 330 core
 // Shadow pass: the casters' depth seen from the light.
 in vec3 in_position;
 

@@ -1,4 +1,3 @@
-#version 330 core
 in vec3 v_normal;
 out vec4 out_color;
 

@@ -1,4 +1,3 @@
-#version 330 core
 // Normals: the surface coloured by its world-space normal.
 in vec3 in_position;
 in vec3 in_normal;

@@ -1,4 +1,3 @@
-#version 330 core
 in vec3 v_position;
 in vec3 v_normal;
 in vec2 v_uv;
@@ -53,7 +52,8 @@ float light_reaching(vec3 geometric_normal) {
   vec3 offset = n * (u_shadow_texel_world * (1.0 + kernel * sin_t));
   vec4 coord = u_light_matrix * vec4(v_position + offset, 1.0);
   vec3 p = coord.xyz / coord.w;
-  if (p.z >= 1.0) return 1.0;
+  // beyond the map (its far plane, its sides) nothing casts a shadow
+  if (p.z >= 1.0 || any(lessThan(p.xy, vec2(0.0))) || any(greaterThan(p.xy, vec2(1.0)))) return 1.0;
   const vec2 disk[16] = vec2[](
       vec2(-0.942, -0.399), vec2(0.946, -0.769), vec2(-0.094, -0.929), vec2(0.345, 0.294),
       vec2(-0.916, 0.458), vec2(-0.815, -0.879), vec2(-0.383, 0.277), vec2(0.975, 0.756),

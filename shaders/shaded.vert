@@ -1,4 +1,3 @@
-#version 330 core
 // Every lit mode (docs/shading.md): Blinn-Phong with one point light, lit from
 // both sides; optionally textured, bump mapped, displaced, mirrored, shadowed.
 in vec3 in_position;

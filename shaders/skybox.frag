@@ -1,4 +1,3 @@
-#version 330 core
 in vec3 v_direction;
 uniform samplerCube u_environment;
 out vec4 out_color;

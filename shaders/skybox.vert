@@ -1,4 +1,3 @@
-#version 330 core
 // Mirror mode's background: one triangle covering the screen; each pixel looks
 // up the cube map along its view ray.
 uniform mat4 u_inverse_view_projection;  // clip space to a world direction (no translation)

@@ -1,4 +1,3 @@
-#version 330 core
 // Wireframe: springs and collider outlines as lines of one flat colour.
 in vec3 in_position;
 in vec3 in_normal;

@@ -114,3 +114,9 @@ if(Python3_Interpreter_FOUND)
       $<TARGET_FILE:clothsim> ${CMAKE_SOURCE_DIR}/scene/sphere.json ${CMAKE_CURRENT_BINARY_DIR}/blender_test)
   set_tests_properties(point_cache_blender PROPERTIES LABELS core TIMEOUT 900 SKIP_RETURN_CODE 77)
 endif()
+
+# The browser build compared with this one, and its page in headless Chromium
+# (tests/web); not under the sanitizers, which would only slow the native side.
+if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  add_subdirectory(web)
+endif()

@@ -3,9 +3,12 @@
 #   clothsim_viewer_logic  camera maths, key scripts, CPU-side mesh buffers, the
 #                          simulation session: no GL, unit-tested without a window
 #   clothsim_viewer        the window, renderer, shaders, panel and screenshots
-pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
-pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
-pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+# (the browser build defines the same targets: cmake/web_dependencies.cmake)
+if(NOT CLOTHSIM_WEB)
+  pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
+  pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+endif()
 
 add_library(clothsim_viewer_logic STATIC
   src/camera.cpp
@@ -46,10 +49,16 @@ foreach(backend imgui_impl_glfw imgui_impl_opengl3)
   endif()
   list(APPEND IMGUI_BACKEND_SOURCES ${out})
 endforeach()
-# The OpenGL backend uses libepoxy's declarations instead of its bundled loader.
-set_source_files_properties(${IMGUI_BACKEND_SOURCES} PROPERTIES
-  COMPILE_DEFINITIONS IMGUI_IMPL_OPENGL_LOADER_CUSTOM
-  COMPILE_OPTIONS "-include;epoxy/gl.h;-w")
+if(CLOTHSIM_WEB)
+  # WebGL 2 is GLES 3.0: the backend's own ES 3 path
+  set_source_files_properties(${IMGUI_BACKEND_SOURCES} PROPERTIES
+    COMPILE_DEFINITIONS IMGUI_IMPL_OPENGL_ES3 COMPILE_OPTIONS "-w")
+else()
+  # The OpenGL backend uses libepoxy's declarations instead of its bundled loader.
+  set_source_files_properties(${IMGUI_BACKEND_SOURCES} PROPERTIES
+    COMPILE_DEFINITIONS IMGUI_IMPL_OPENGL_LOADER_CUSTOM
+    COMPILE_OPTIONS "-include;epoxy/gl.h;-w")
+endif()
 
 add_library(clothsim_viewer STATIC
   src/viewer.cpp
@@ -62,9 +71,13 @@ add_library(clothsim_viewer STATIC
   src/screenshot.cpp
   src/texture.cpp
   src/shadow_map.cpp
+  src/browser_page.cpp
   ${IMGUI_BACKEND_SOURCES}
 )
-target_include_directories(clothsim_viewer PUBLIC include PRIVATE src /usr/include/imgui/backends)
+target_include_directories(clothsim_viewer PUBLIC include PRIVATE src)
+if(NOT CLOTHSIM_WEB)
+  target_include_directories(clothsim_viewer PRIVATE /usr/include/imgui/backends)
+endif()
 target_link_libraries(clothsim_viewer
   PUBLIC clothsim_core
   PRIVATE clothsim_viewer_logic clothsim_options PkgConfig::GLFW3 PkgConfig::EPOXY PkgConfig::IMGUI

@@ -1,6 +1,5 @@
 #include "clothsim/point_cache.h"
 
-#include <bit>
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
@@ -24,7 +23,11 @@ void put_i32(std::vector<unsigned char>& out, std::int32_t v, bool big_endian) {
   put_u32(out, static_cast<std::uint32_t>(v), big_endian);
 }
 void put_f32(std::vector<unsigned char>& out, double v, bool big_endian) {
-  put_u32(out, std::bit_cast<std::uint32_t>(static_cast<float>(v)), big_endian);
+  // memcpy, not std::bit_cast: emscripten 3.1.6's libc++ (the browser build) has none
+  const float f = static_cast<float>(v);
+  std::uint32_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  put_u32(out, bits, big_endian);
 }
 
 bool write_all(std::FILE* f, const std::vector<unsigned char>& bytes) {

@@ -1,6 +1,9 @@
 #include "app.h"
 
 #include <GLFW/glfw3.h>
+#ifdef __EMSCRIPTEN__
+#include <emscripten.h>
+#endif
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
@@ -10,9 +13,10 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <utility>
 #include <nlohmann/json.hpp>
+#include <utility>
 
+#include "browser_page.h"
 #include "clothsim/atomic_file.h"
 #include "clothsim/errors.h"
 #include "clothsim_viewer/mesh_buffers.h"
@@ -65,7 +69,7 @@ App::App(const ViewerOptions& options, std::vector<ScriptedKey> script, std::vec
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini in the user's directory
   apply_ui_scale(window_.content_scale());
   ImGui_ImplGlfw_InitForOpenGL(w, true);
-  ImGui_ImplOpenGL3_Init("#version 330 core");
+  ImGui_ImplOpenGL3_Init(imgui_glsl_version);
 }
 
 void App::apply_ui_scale(float scale) {
@@ -102,7 +106,9 @@ void App::on_key(int key, int action, int) {
     case GLFW_KEY_P: if (!repeat) pending_.push_back(ViewerAction::toggle_pause); break;
     case GLFW_KEY_N: pending_.push_back(ViewerAction::step_one_frame); break;  // hold N to keep stepping
     case GLFW_KEY_R: if (!repeat) pending_.push_back(ViewerAction::restart); break;
+#ifndef __EMSCRIPTEN__  // a page has nothing to quit to
     case GLFW_KEY_ESCAPE: pending_.push_back(ViewerAction::quit); break;
+#endif
     case GLFW_KEY_SPACE: pending_.push_back(ViewerAction::reset_camera); break;
     case GLFW_KEY_S: if (!repeat) pending_.push_back(ViewerAction::screenshot); break;
     case GLFW_KEY_1: pending_.push_back(ViewerAction::mode_wireframe); break;
@@ -414,6 +420,7 @@ void App::stop_obj_export() {
   std::printf("clothsim: OBJ export stopped: %ld files in %s\n", obj_export_->files_written(),
               obj_export_->dir().c_str());
   std::fflush(stdout);
+  offer_downloads_in(obj_export_->dir());  // in the browser: the files as downloads
   obj_export_.reset();
 }
 
@@ -478,6 +485,7 @@ void App::stop_recording() {
   recording_.reset();
   std::printf("clothsim: recording stopped: %ld frames in %s\n", frames, dir.c_str());
   std::fflush(stdout);
+  offer_downloads_in(dir);  // in the browser: the frames as downloads
   // the video is made in the background; report_video() tells when it is done
   if (frames > 0) video_.start(ffmpeg_, dir, session_.params().frames_per_sec);
   report_video();
@@ -537,6 +545,22 @@ void App::draw_frame() {
   }
 }
 
+PageStatus App::page_status() const {
+  PageStatus s;
+  const FrameStats& stats = session_.stats();
+  s.displayed_frames = frame_;
+  s.simulated_seconds = run_simulated_seconds_;
+  s.wall_seconds = seconds_between(run_start_, Clock::now());
+  s.realtime_factor = stats.realtime_factor;
+  const SimParams& p = session_.params();
+  if (stats.sim_ms_per_frame > 0)
+    s.step_capacity = p.simulation_steps * p.dt() / (1e-3 * stats.sim_ms_per_frame);
+  s.fps = stats.fps;
+  s.scene = session_.scene_path().filename().string();
+  s.solver = solver_name(p.solver);
+  return s;
+}
+
 bool App::advance_one(int& exit_code) {
   if (!session_.advance_frame()) {
     if (!reported_instability_) {
@@ -582,66 +606,98 @@ void App::simulate(double wall_seconds, int& exit_code) {
 }
 
 int App::run() {
+  if (!begin_run()) return 2;
+#ifdef __EMSCRIPTEN__
+  // the browser owns the loop: one frame per animation frame, after run() returned
+  emscripten_set_main_loop_arg(
+      [](void* app) {
+        App& a = *static_cast<App*>(app);
+        if (a.next_frame()) return;
+        a.finish_run();
+        emscripten_cancel_main_loop();
+      },
+      this, 0, false);
+  return 0;
+#else
+  while (next_frame()) {
+  }
+  return finish_run();
+#endif
+}
+
+bool App::begin_run() {
+  if (!options_.record_dir.empty()) {
+    start_recording(options_.record_dir);
+    if (!recording_) return false;
+  }
+  if (!options_.export_dir.empty()) {
+    start_obj_export(options_.export_dir, options_.export_every, options_.force);
+    if (!obj_export_) return false;
+  }
+  if (!start_point_caches()) return false;
+  // the first scene before any key: a scripted "0:4" overrides the scene's mode
+  show_new_scene();
+  run_start_ = last_frame_start_ = Clock::now();
+  frame_ = 0;
+  return true;
+}
+
+bool App::next_frame() {
   const bool scripted = options_.frames.has_value();
   // --frames 0 still shows (and can save) one frame, without simulating it
   const long total = scripted ? std::max(*options_.frames, 1L) : -1;
   const bool simulate_any = !scripted || *options_.frames > 0;
-  int exit_code = 0;
-  if (!options_.record_dir.empty()) {
-    start_recording(options_.record_dir);
-    if (!recording_) return 2;
+  if (window_.should_close() || (scripted && frame_ >= total)) return false;
+  const auto now = Clock::now();
+  const double since_last = seconds_between(last_frame_start_, now);
+  if (frame_ > 0) session_.count_displayed_frame(since_last);
+  last_frame_start_ = now;
+  if (options_.quit_after && seconds_between(run_start_, now) >= *options_.quit_after) return false;
+
+  // input: typed keys and drops, then this frame's scripted presses
+  glfwPollEvents();
+  apply_ui_scale(window_.content_scale());  // the window moved to a screen of another scale
+  for (ViewerAction a : script_.take(frame_)) pending_.push_back(a);
+  while (!pending_.empty()) {
+    const ViewerAction a = pending_.front();
+    pending_.pop_front();
+    handle(a);
   }
-  if (!options_.export_dir.empty()) {
-    start_obj_export(options_.export_dir, options_.export_every, options_.force);
-    if (!obj_export_) return 2;
+  for (; mouse_next_ < mouse_script_.size() && mouse_script_[mouse_next_].frame <= frame_; ++mouse_next_)
+    handle(mouse_script_[mouse_next_]);
+  if (window_.should_close()) return false;
+  if (pending_load_) {
+    load(*pending_load_);
+    pending_load_.reset();
   }
-  if (!start_point_caches()) return 2;
-  // the first scene before any key: a scripted "0:4" overrides the scene's mode
-  show_new_scene();
-  const auto run_start = Clock::now();
-  auto last = run_start;
+  if (session_.scene_changed) show_new_scene();
+  update_view_area();  // a resize, the panel shown or hidden: reframed if the camera was not moved
 
-  for (frame_ = 0; !window_.should_close() && (!scripted || frame_ < total); ++frame_) {
-    const auto now = Clock::now();
-    const double since_last = seconds_between(last, now);
-    if (frame_ > 0) session_.count_displayed_frame(since_last);
-    last = now;
-    if (options_.quit_after && seconds_between(run_start, now) >= *options_.quit_after) break;
+  if (simulate_any) simulate(since_last, exit_code_);
+  step_requested_ = false;
 
-    // input: typed keys and drops, then this frame's scripted presses
-    glfwPollEvents();
-    apply_ui_scale(window_.content_scale());  // the window moved to a screen of another scale
-    for (ViewerAction a : script_.take(frame_)) pending_.push_back(a);
-    while (!pending_.empty()) {
-      const ViewerAction a = pending_.front();
-      pending_.pop_front();
-      handle(a);
-    }
-    for (; mouse_next_ < mouse_script_.size() && mouse_script_[mouse_next_].frame <= frame_; ++mouse_next_)
-      handle(mouse_script_[mouse_next_]);
-    if (window_.should_close()) break;
-    if (pending_load_) {
-      load(*pending_load_);
-      pending_load_.reset();
-    }
-    if (session_.scene_changed) show_new_scene();
-    update_view_area();  // a resize, the panel shown or hidden: reframed if the camera was not moved
-
-    if (simulate_any) simulate(since_last, exit_code);
-    step_requested_ = false;
-
-    draw_frame();
-    for (; screenshots_requested_ > 0; --screenshots_requested_) save(timestamped_screenshot_path("."), true);
-    if (recording_ && !save(recording_->next(), false)) {
-      stop_recording();  // save() said why; one message, not one a frame
-      exit_code = 2;
-    }
-    report_video();
-    if (scripted && frame_ + 1 == total && !options_.screenshot_path.empty())
-      if (!save(options_.screenshot_path, true)) exit_code = 2;
-    glfwSwapBuffers(window_.handle());
+  draw_frame();
+  for (; screenshots_requested_ > 0; --screenshots_requested_) {
+    const std::filesystem::path path = timestamped_screenshot_path(".");
+    if (save(path, true)) offer_download(path);
   }
-  const double wall = seconds_between(run_start, Clock::now());
+  if (recording_ && !save(recording_->next(), false)) {
+    stop_recording();  // save() said why; one message, not one a frame
+    exit_code_ = 2;
+  }
+  report_video();
+  if (scripted && frame_ + 1 == total && !options_.screenshot_path.empty())
+    if (!save(options_.screenshot_path, true)) exit_code_ = 2;
+  publish_page_status(page_status());
+  glfwSwapBuffers(window_.handle());
+  ++frame_;
+  return true;
+}
+
+int App::finish_run() {
+  const bool scripted = options_.frames.has_value();
+  int exit_code = exit_code_;
+  const double wall = seconds_between(run_start_, Clock::now());
   // what was still being captured ends with the run; a scripted run waits for its video
   if (obj_export_) stop_obj_export();
   if (!end_point_caches()) exit_code = 2;

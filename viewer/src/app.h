@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "browser_page.h"
 #include "clothsim/obj_sequence.h"
 #include "clothsim/point_cache.h"
 #include "clothsim_viewer/appearance.h"
@@ -36,6 +37,14 @@ class App {
   // Runs until ESC, the window closes, options.frames frames were shown or
   // options.quit_after seconds passed. Returns the exit code.
   int run();
+
+  // run()'s parts: what comes before the first frame (false: a capture could
+  // not start, the exit code is 2), one displayed frame (false once the run
+  // is over: the frame was not shown) and what ends the run (the exit code).
+  // The browser calls next_frame() once per animation frame instead of the loop.
+  bool begin_run();
+  bool next_frame();
+  int finish_run();
 
   // input from GLFW (the callbacks forward here)
   void on_key(int key, int action, int mods);
@@ -87,6 +96,7 @@ class App {
   void report_video();
   void report_capture_error(const std::string& message);
   CaptureStatus capture_status() const;
+  PageStatus page_status() const;  // what the browser page shows (browser_page.h)
 
   const ViewerOptions& options_;
   KeyScript script_;
@@ -118,6 +128,8 @@ class App {
   int screenshots_requested_ = 0;
   bool reported_instability_ = false;
   long frame_ = 0;  // displayed frames so far
+  int exit_code_ = 0;
+  std::chrono::steady_clock::time_point run_start_, last_frame_start_;
 
   enum class Drag { none, rotate, pan, vertex, collider };
   Drag drag_ = Drag::none;

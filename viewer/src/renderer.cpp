@@ -147,7 +147,6 @@ Renderer::Renderer(const std::filesystem::path& shader_dir, const std::filesyste
   const MeshData sphere = make_sphere_mesh(24, 40);
   sphere_.set(sphere);
   glGenVertexArrays(1, &empty_vao_);
-  glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
   // sampler units are fixed once per program
   shaded_->use();
   shaded_->set_int("u_albedo", albedo_unit);
@@ -257,7 +256,7 @@ void Renderer::draw(const OrbitCamera& camera, const SimParams& params, const Ap
   glViewport(0, 0, framebuffer_width, framebuffer_height);
   glClearColor(background[0], background[1], background[2], 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_MULTISAMPLE);
+  enable_desktop_only_features();  // multisampling, seamless cube-map filtering
   const double aspect = framebuffer_height > 0 ? double(framebuffer_width) / framebuffer_height : 1.0;
 
   if (appearance.mode == ShadingMode::wireframe) {

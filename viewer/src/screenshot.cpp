@@ -16,13 +16,17 @@ namespace clothsim {
 void save_screenshot(const std::filesystem::path& path, int width, int height) {
   if (width <= 0 || height <= 0) throw ExportError("cannot save a screenshot of an empty window");
   const std::size_t row = static_cast<std::size_t>(width) * 3;
-  std::vector<unsigned char> pixels(row * height), flipped(row * height);
+  // RGBA: the one format GLES 3 (WebGL 2) always reads back
+  std::vector<unsigned char> pixels(std::size_t(width) * height * 4), flipped(row * height);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadBuffer(GL_BACK);
-  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, pixels.data());
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
   // GL's first row is the bottom one; PNG's is the top one
-  for (int y = 0; y < height; ++y)
-    std::copy_n(pixels.data() + row * (height - 1 - y), row, flipped.data() + row * y);
+  for (int y = 0; y < height; ++y) {
+    const unsigned char* from = pixels.data() + std::size_t(width) * 4 * (height - 1 - y);
+    unsigned char* to = flipped.data() + row * y;
+    for (int x = 0; x < width; ++x) std::copy_n(from + 4 * x, 3, to + 3 * x);
+  }
   std::error_code ec;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
   if (!stbi_write_png(path.c_str(), width, height, 3, flipped.data(), static_cast<int>(row)))

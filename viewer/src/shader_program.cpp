@@ -27,7 +27,8 @@ std::string one_line(std::string log) {
 }
 
 GLuint compile(GLenum kind, const std::filesystem::path& path) {
-  const std::string source = read_text(path);
+  // the files start after the #version line: the GL in use picks it (gl.h)
+  const std::string source = glsl_preamble + read_text(path);
   const GLuint shader = glCreateShader(kind);
   const char* text = source.c_str();
   glShaderSource(shader, 1, &text, nullptr);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "app.h"
 #include "clothsim/errors.h"
@@ -25,8 +26,8 @@ int run_viewer(const ViewerOptions& options) {
   std::vector<ScriptedMouse> mouse = parse_mouse_script(options.mouse);
 
   // the scene first: its errors do not need a display
-  SimSession session(options.scene_path, options.seed, options.threads);
-  if (options.solver) session.use_solver(*options.solver);
+  auto session = std::make_unique<SimSession>(options.scene_path, options.seed, options.threads);
+  if (options.solver) session->use_solver(*options.solver);
 
   std::string error;
   const bool scripted = options.frames.has_value();
@@ -35,8 +36,16 @@ int run_viewer(const ViewerOptions& options) {
     std::fprintf(stderr, "clothsim: %s; use --headless to simulate without a window\n", error.c_str());
     return 2;
   }
-  App app(options, std::move(script), std::move(mouse), session, *window);
-  return app.run();
+  auto app = std::make_unique<App>(options, std::move(script), std::move(mouse), *session, *window);
+  const int code = app->run();
+#ifdef __EMSCRIPTEN__
+  // in the page run() returns at once and the browser calls the frames: what
+  // they use lives as long as the page
+  app.release();
+  window.release();
+  session.release();
+#endif
+  return code;
 }
 
 }  // namespace clothsim

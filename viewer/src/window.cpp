@@ -21,13 +21,15 @@ std::unique_ptr<Window> Window::open(int width, int height, const std::string& t
     error = "no display to open a window on (" + last_glfw_error + ")";
     return nullptr;
   }
+  glfwWindowHint(GLFW_SAMPLES, 4);
+#ifndef __EMSCRIPTEN__  // in the page: a WebGL 2 context on the canvas, sized by the page
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_SAMPLES, 4);
   glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
   glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // 1024 x 800 stays as large on a HiDPI screen
+#endif
   GLFWwindow* w = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (!w) {
     error = "cannot open an OpenGL 3.3 window (" + last_glfw_error + ")";
@@ -50,8 +52,10 @@ void Window::framebuffer_size(int& width, int& height) const { glfwGetFramebuffe
 void Window::window_size(int& width, int& height) const { glfwGetWindowSize(window_, &width, &height); }
 
 float Window::content_scale() const {
-  float x = 1, y = 1;
+  [[maybe_unused]] float x = 1, y = 1;
+#ifndef __EMSCRIPTEN__  // emscripten's GLFW has no content scale: the page draws at CSS pixels
   glfwGetWindowContentScale(window_, &x, &y);
+#endif
   return x > 0 && std::isfinite(x) ? x : 1.0f;
 }
 

@@ -31,7 +31,9 @@ struct ViewerOptions {
   std::optional<Solver> solver;      // overrides the first scene's "solver"
 };
 
-// Opens the window and runs until ESC, closing the window, or `frames`.
+// Opens the window and runs until ESC, closing the window, or `frames`. In the
+// browser build it returns once the page's main loop is set up, which goes on
+// using `options`: they must outlive the call there.
 // Returns the process exit code: 0 on success, 2 when no window can be opened
 // (no display) or an option is invalid. Throws clothsim::Error on a scene that
 // fails to load at start.
