@@ -16,8 +16,10 @@ foreach(dir nlohmann)
   file(CREATE_LINK /usr/include/${dir} ${CLOTHSIM_WEB_INCLUDE_DIR}/${dir} SYMBOLIC)
 endforeach()
 
+# Eigen, made to sum three terms in the native build's order (web/eigen_reduction_order.h)
 add_library(Eigen3::Eigen INTERFACE IMPORTED)
-set_target_properties(Eigen3::Eigen PROPERTIES INTERFACE_INCLUDE_DIRECTORIES /usr/include/eigen3)
+set_target_properties(Eigen3::Eigen PROPERTIES INTERFACE_INCLUDE_DIRECTORIES /usr/include/eigen3
+  INTERFACE_COMPILE_OPTIONS "SHELL:-include ${CMAKE_SOURCE_DIR}/web/eigen_reduction_order.h")
 add_library(nlohmann_json::nlohmann_json INTERFACE IMPORTED)
 set_target_properties(nlohmann_json::nlohmann_json PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${CLOTHSIM_WEB_INCLUDE_DIR})
 add_library(clothsim_web_stb STATIC ${CMAKE_SOURCE_DIR}/web/stb_implementation.cpp)
@@ -25,11 +27,12 @@ target_include_directories(clothsim_web_stb SYSTEM PUBLIC /usr/include/stb)
 target_compile_options(clothsim_web_stb PRIVATE -w)
 add_library(PkgConfig::STB ALIAS clothsim_web_stb)
 # One thread in the page: omp.h's calls answer for a team of one and the
-# pragmas are not compiled (no -fopenmp), so StageTeam runs its body once.
+# pragmas are not compiled (no -fopenmp), so StageTeam runs its body once
+# (and a num_threads argument goes unused).
 add_library(OpenMP::OpenMP_CXX INTERFACE IMPORTED)
 set_target_properties(OpenMP::OpenMP_CXX PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES ${CMAKE_SOURCE_DIR}/web/omp
-  INTERFACE_COMPILE_OPTIONS -Wno-unknown-pragmas)
+  INTERFACE_COMPILE_OPTIONS "-Wno-unknown-pragmas;-Wno-unused-parameter")
 # emscripten's GLFW 3 and WebGL 2 (GLES 3.0) stand in for GLFW, libepoxy and the desktop GL.
 add_library(PkgConfig::GLFW3 INTERFACE IMPORTED)
 set_target_properties(PkgConfig::GLFW3 PROPERTIES INTERFACE_LINK_OPTIONS

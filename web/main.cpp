@@ -30,13 +30,16 @@ std::map<std::string, std::string> query_parameters() {
   return out;
 }
 
+// index.html's status line
+// clang-format off
+EM_JS(void, js_show_error, (const char* message), {
+  if (window.clothsim_error) window.clothsim_error(UTF8ToString(message));
+});
+// clang-format on
+
 void show_error(const std::string& message) {
   std::fprintf(stderr, "clothsim: %s\n", message.c_str());
-  EM_ASM(
-      {
-        if (window.clothsim_error) window.clothsim_error(UTF8ToString($0));
-      },
-      message.c_str());
+  js_show_error(message.c_str());
 }
 
 }  // namespace
