@@ -2,7 +2,9 @@
 // python3 -m http.server, opens it in chromium-headless-shell on SwiftShader,
 // lets the default scene (pinned2) run, then checks a screenshot (the cloth's
 // colour on the right, the settings panel on the left) and reads the page's
-// counters (window.clothsim_status), printing its realtime factor.
+// counters (window.clothsim_status), printing its realtime factor. Then a
+// scene file dropped onto the canvas opens, P pauses, and ?solver=xpbd in the
+// address runs the other solver.
 //   node page_test.mjs SITE_DIR OUT_DIR [SECONDS]
 // Exits 77 (skipped) when the site or the browser is missing. The DevTools
 // protocol is spoken over a WebSocket written out here: node 18 and 20 have none.
@@ -219,6 +221,40 @@ async function main() {
   check(panel_bg > 0.3 && panel_text > 0.005 && panel_widgets > 0.01, "no settings panel");
   console.log(`realtime factor in Chromium (SwiftShader): ${status.realtime_factor.toFixed(3)} ` +
               `(stepping alone: ${status.step_capacity.toFixed(3)}), ${status.fps.toFixed(1)} fps`);
+
+  // a user's drop: the browser's file API reads the file, the viewer opens it
+  const dropped = fs.readFileSync(new URL("../../scene/sphere.json", import.meta.url), "utf8");
+  await page.evaluate(`(() => {
+    const data = new DataTransfer();
+    data.items.add(new File([${JSON.stringify(dropped)}], "dropped-sphere.json"));
+    document.getElementById("canvas").dispatchEvent(
+      new DragEvent("drop", { dataTransfer: data, bubbles: true, cancelable: true }));
+  })()`);
+  const wait_for = async (test, ms) => {
+    for (const start = Date.now(); Date.now() - start < ms; await sleep(250)) {
+      const s = await page.evaluate("window.clothsim_status || null");
+      if (s && test(s)) return s;
+    }
+    return null;
+  };
+  check(await wait_for((s) => s.scene === "dropped-sphere.json", 20000), "the dropped scene did not open");
+
+  // P pauses: the simulated time stands still
+  const key = (type) => page.send("Input.dispatchKeyEvent", { type, key: "p", code: "KeyP",
+                                                               windowsVirtualKeyCode: 80, nativeVirtualKeyCode: 80 });
+  await key("keyDown");
+  await key("keyUp");
+  await sleep(1000);
+  const paused = await page.evaluate("window.clothsim_status.simulated_seconds");
+  await sleep(1500);
+  const later = await page.evaluate("window.clothsim_status");
+  check(later.simulated_seconds === paused, `P did not pause (${paused} s, then ${later.simulated_seconds} s)`);
+
+  // the other solver, from the address
+  await page.send("Page.navigate", { url: `http://127.0.0.1:${port}/index.html?scene=sphere&solver=xpbd` });
+  const xpbd = await wait_for((s) => s.solver === "xpbd" && s.simulated_seconds > 0.1, 60000);
+  check(xpbd && xpbd.scene === "sphere.json", "?scene=sphere&solver=xpbd did not run the xpbd solver on sphere");
+  if (xpbd) console.log(`page: sphere under xpbd: ${JSON.stringify(xpbd)}`);
   await page.send("Browser.close").catch(() => {});
   cleanup();
   process.exit(failures ? 1 : 0);
