@@ -152,6 +152,16 @@ inline Lanes square_root(const Lanes& v) {
   // (the maskz form: GCC 12 warns of _mm512_sqrt_pd's undefined pass-through)
   const __m512d r = _mm512_maskz_sqrt_pd(0xff, reinterpret_cast<const __m512d&>(v));
   return reinterpret_cast<const Lanes&>(r);
+#elif defined(__wasm_simd128__)
+  // WebAssembly (the browser build): two lanes per instruction; the loop
+  // below stays scalar there
+  using Pair = double __attribute__((vector_size(2 * sizeof(double))));
+  Lanes r;
+  for (int k = 0; k < lane_count; k += 2) {
+    const Pair root = __builtin_wasm_sqrt_f64x2(Pair{v[k], v[k + 1]});
+    r[k] = root[0], r[k + 1] = root[1];
+  }
+  return r;
 #else
   Lanes r;
   for (int l = 0; l < lane_count; ++l) r[l] = std::sqrt(v[l]);
@@ -167,6 +177,11 @@ inline Lanes joined_lanes(const Lanes& a, const Lanes& b, int first) {
   const __m512d r = _mm512_permutex2var_pd(reinterpret_cast<const __m512d&>(a), index, reinterpret_cast<const __m512d&>(b));
   return reinterpret_cast<const Lanes&>(r);
 #else
+#if defined(__wasm_simd128__)
+  // the browser build: shuffles for the row families' shifts, not a lane-by-lane select
+  if (first == 1) return __builtin_shufflevector(a, b, 1, 2, 3, 4, 5, 6, 7, 8);
+  if (first == 2) return __builtin_shufflevector(a, b, 2, 3, 4, 5, 6, 7, 8, 9);
+#endif
   Lanes r;
   for (int l = 0; l < lane_count; ++l) r[l] = l + first < lane_count ? a[l + first] : b[l + first - lane_count];
   return r;
