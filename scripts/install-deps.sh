@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages clothsim needs to build, test and run.
-# Usage: scripts/install-deps.sh [build|test|web|all]  (default: all)
+# Usage: scripts/install-deps.sh [build|test|web|all|aarch64]
+#   (default: all; aarch64: all and the cross tools; web: the browser build alone)
 set -euo pipefail
 what="${1:-all}"
 
@@ -10,11 +11,14 @@ build_pkgs=(cmake g++ make pkg-config libeigen3-dev nlohmann-json3-dev libcli11-
 # blender: the point cache test plays the caches in it (about 80 MB to fetch,
 # three minutes to install); without it that one test is skipped
 test_pkgs=(libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri
-  libglx-mesa0 clang libclang-rt-14-dev python3-pytest blender)
+  libglx-mesa0 clang libclang-rt-14-dev python3-pytest blender qemu-user)
 
-# the browser page (scripts/build-web.sh) and its tests (scripts/test-web.sh):
-# emscripten and node, the header-only libraries it compiles against, ImGui's
-# version (its sources come from the source package), the headless browser
+# scripts/check-aarch64.sh: the cross compiler and the emulator
+aarch64_pkgs=(g++-aarch64-linux-gnu qemu-user)
+
+# the browser page (scripts/build-web.sh) and its tests (tests/web): emscripten
+# and node, the header-only libraries it compiles against, ImGui's version (its
+# sources come from the source package), the headless browser
 web_pkgs=(emscripten nodejs libeigen3-dev nlohmann-json3-dev libstb-dev libimgui-dev dpkg-dev xz-utils
   chromium-headless-shell python3)
 
@@ -23,7 +27,8 @@ case "$what" in
   test) pkgs=("${build_pkgs[@]}" "${test_pkgs[@]}") ;;
   web) pkgs=("${web_pkgs[@]}") ;;
   all) pkgs=("${build_pkgs[@]}" "${test_pkgs[@]}" "${web_pkgs[@]}") ;;
-  *) echo "install-deps.sh: unknown group '$what' (build, test, web or all)" >&2; exit 2 ;;
+  aarch64) pkgs=("${build_pkgs[@]}" "${test_pkgs[@]}" "${web_pkgs[@]}" "${aarch64_pkgs[@]}") ;;
+  *) echo "install-deps.sh: unknown group '$what' (build, test, web, all or aarch64)" >&2; exit 2 ;;
 esac
 
 missing=()

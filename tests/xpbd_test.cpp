@@ -23,6 +23,8 @@ namespace clothsim {
 namespace {
 
 using Sim = test::Run;
+// the sweeps of the baseline SIMD target, which the test is compiled for (tests/CMakeLists.txt)
+namespace sweeps = CLOTHSIM_SIMD_NS::xpbd;
 using test::shipped_scene;
 
 Scene as_xpbd(Scene s) {
@@ -102,8 +104,8 @@ TEST(XpbdSweeps, EachColourGivesAPlainLoopsBits) {
     state.set(
         i, state.get(i) * 1.08 + Vec3(0.003 * std::sin(i), 0.002 * std::cos(3 * i), 0.004 * std::sin(7 * i)));
   state.spring_alive[2][40] = 0.0f;  // one torn spring
-  const xpbd::ConstraintGains gains = xpbd::constraint_gains(model, s.params);
-  std::vector<double> scratch(xpbd::row_scratch_size(model));
+  const sweeps::ConstraintGains gains = sweeps::constraint_gains(model, s.params);
+  std::vector<double> scratch(sweeps::row_scratch_size(model));
   for (int f = 0; f < spring_family_count; ++f) {
     const SpringFamily& fam = model.spring_families[f];
     for (int colour = 0; colour < 2; ++colour) {
@@ -120,8 +122,8 @@ TEST(XpbdSweeps, EachColourGivesAPlainLoopsBits) {
         plain.set(a, pa);
         plain.set(b, pb);
       }
-      const xpbd::RowSpan rows = xpbd::family_rows(model, f);
-      xpbd::sweep_family_colour(model, gains, state, f, colour, rows.begin, rows.end, scratch.data());
+      const sweeps::RowSpan rows = sweeps::family_rows(model, f);
+      sweeps::sweep_family_colour(model, gains, state, f, colour, rows.begin, rows.end, scratch.data());
       for (int i = 0; i < model.particle_count; ++i)
         ASSERT_EQ(state.get(i), plain.get(i)) << "family " << f << " colour " << colour << " mass " << i;
     }

@@ -8,7 +8,7 @@
 
 #include "lanes.h"
 
-namespace clothsim {
+CLOTHSIM_SIMD_BEGIN
 namespace {
 
 // The push on i from j, in contact, is (pi - pj) times this: what brings
@@ -226,7 +226,7 @@ void move_pushed(const Sorted& s, const Sums& sums, const int* entries, const st
   for (int begin = first; begin < last; begin += lane_count) {
     const unsigned in_bucket = lanes_before(last - begin);
     const Lanes count = masked_load(sums.count + begin, in_bucket);
-    unsigned pushed = lane_mask(count != 0.0) & in_bucket;
+    unsigned pushed = lanes_nonzero(count, in_bucket);
     if (pushed == 0) continue;
     Lanes x, y, z;
     load_lanes(x, s.x + begin), load_lanes(y, s.y + begin), load_lanes(z, s.z + begin);
@@ -275,4 +275,4 @@ Vec3 self_collision_push(const Vec3& pi, const Vec3& pj, double thickness) {
   return d * push_scale(d.squaredNorm(), 2.0 * thickness);
 }
 
-}  // namespace clothsim
+CLOTHSIM_SIMD_END

@@ -5,8 +5,9 @@
 #include <cstddef>
 
 #include "lanes.h"
+#include "simd_target.h"
 
-namespace clothsim {
+CLOTHSIM_SIMD_BEGIN
 
 template <class T>
 struct Force3T {
@@ -21,7 +22,7 @@ template <class T>
                                                double ks) {
   const T len = square_root(dx * dx + dy * dy + dz * dz);
   const T stretch_force = alive * ks * (len - rest);
-  const T s = len > 0.0 ? stretch_force / len : T{};
+  const T s = where_positive(len, stretch_force / len);
   return {s * dx, s * dy, s * dz};
 }
 
@@ -41,4 +42,4 @@ template <class T>
   return now + w * keep * (now - before) + w * force * dt2_over_m;
 }
 
-}  // namespace clothsim
+CLOTHSIM_SIMD_END

@@ -54,7 +54,10 @@ struct XpbdWorkspace {
   std::vector<std::uint32_t> cell_start, cell_entries;
   std::vector<std::uint64_t> entry_cell;
   std::vector<std::array<double, 3>> entry_position;
-  std::vector<std::uint64_t> pair_key;  // (i << 32 | j), sorted
+  // each thread's pairs (i << 32 | j) for its masses i, in (i, j) order,
+  // and where they start in the list
+  std::vector<std::vector<std::uint64_t>> thread_pairs;
+  std::vector<std::size_t> thread_pairs_at;
   // tethers (long-range attachments): for mass i, tether_pin[k] and
   // tether_length[k] for k in [tether_start[i], tether_start[i + 1]);
   // made again when the pins change

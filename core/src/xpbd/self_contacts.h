@@ -17,9 +17,25 @@ bool neighbours_still_valid(const ClothState& state, const XpbdWorkspace& ws, co
 // Rebuilds the list at the state's positions: pairs i < j within
 // rule.distance + rule.margin, except grid neighbours (a spring's length
 // apart at most, one row or column away), each with its contact distance,
-// min(rule.distance, the pair's rest distance).
+// min(rule.distance, the pair's rest distance), in (i, j) order. On one
+// thread; a team builds it in the steps below, in this order, with barriers
+// between them (xpbd_step.cpp).
 void build_neighbours(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
                       XpbdWorkspace& ws);
+
+// 1 (one thread): the masses sorted into cells of the hash grid, scratch sized for `threads`.
+void sort_into_cells(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
+                     XpbdWorkspace& ws, int threads);
+// 2 (each thread its share of the masses): the pairs (i, j > i) of masses
+// i in [begin, end), into the thread's own buffer; each mass's has_neighbours and built_at.
+void find_pairs(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws,
+                int thread, int begin, int end);
+// 3 (one thread): the list sized for every thread's pairs, in thread order.
+void size_pair_list(XpbdWorkspace& ws, int threads);
+// 4 (each thread): its pairs written into the list, with their contact distances.
+void write_pairs(const ClothModel& model, const XpbdContactRule& rule, XpbdWorkspace& ws, int thread);
+// 5 (one thread): the list marked built.
+void finish_build(XpbdWorkspace& ws);
 
 // Every listed pair's contact in list order; state.last_position holds the
 // positions at the substep's start, for friction.
