@@ -3,8 +3,8 @@
 // lets the default scene (pinned2) run, then checks a screenshot (the cloth's
 // colour on the right, the settings panel on the left) and reads the page's
 // counters (window.clothsim_status), printing its realtime factor. Then a
-// scene file dropped onto the canvas opens, P pauses, and ?solver=xpbd in the
-// address runs the other solver.
+// scene file dropped onto the canvas opens, P pauses, S offers a PNG download,
+// and ?solver=xpbd in the address runs the other solver.
 //   node page_test.mjs SITE_DIR OUT_DIR [SECONDS]
 // Exits 77 (skipped) when the site or the browser is missing. The DevTools
 // protocol is spoken over a WebSocket written out here: node 18 and 20 have none.
@@ -240,15 +240,37 @@ async function main() {
   check(await wait_for((s) => s.scene === "dropped-sphere.json", 20000), "the dropped scene did not open");
 
   // P pauses: the simulated time stands still
-  const key = (type) => page.send("Input.dispatchKeyEvent", { type, key: "p", code: "KeyP",
-                                                               windowsVirtualKeyCode: 80, nativeVirtualKeyCode: 80 });
-  await key("keyDown");
-  await key("keyUp");
+  const press = async (letter) => {
+    const code = letter.toUpperCase().charCodeAt(0);
+    for (const type of ["keyDown", "keyUp"])
+      await page.send("Input.dispatchKeyEvent", { type, key: letter, code: "Key" + letter.toUpperCase(),
+                                                  windowsVirtualKeyCode: code, nativeVirtualKeyCode: code });
+  };
+  await press("p");
   await sleep(1000);
   const paused = await page.evaluate("window.clothsim_status.simulated_seconds");
   await sleep(1500);
   const later = await page.evaluate("window.clothsim_status");
   check(later.simulated_seconds === paused, `P did not pause (${paused} s, then ${later.simulated_seconds} s)`);
+
+  // S: the screenshot becomes a download (the link's click is caught here: its name and bytes)
+  await page.evaluate(`(() => {
+    window.caught_downloads = [];
+    HTMLAnchorElement.prototype.click = function () {
+      const name = this.download;
+      fetch(this.href).then((r) => r.arrayBuffer()).then((b) => {
+        const head = Array.from(new Uint8Array(b.slice(0, 4)));
+        window.caught_downloads.push({ name, bytes: b.byteLength, png: head.join() === "137,80,78,71" });
+      });
+    };
+  })()`);
+  await press("s");
+  let download = null;
+  for (const start = Date.now(); Date.now() - start < 20000 && !download; await sleep(250))
+    download = await page.evaluate("window.caught_downloads[0] || null");
+  console.log(`page: S offered ${JSON.stringify(download)}`);
+  check(download && /^clothsim-.*\.png$/.test(download.name) && download.png && download.bytes > 10000,
+        "S offered no PNG screenshot download");
 
   // the other solver, from the address
   await page.send("Page.navigate", { url: `http://127.0.0.1:${port}/index.html?scene=sphere&solver=xpbd` });
