@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages clothsim needs to build, test and run.
-# Usage: scripts/install-deps.sh [build|test|all|aarch64]  (default: all; aarch64: all and the cross tools)
+# Usage: scripts/install-deps.sh [build|test|web|all|aarch64]
+#   (default: all; aarch64: all and the cross tools; web: the browser build alone)
 set -euo pipefail
 what="${1:-all}"
 
@@ -15,9 +16,20 @@ test_pkgs=(libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri
 # scripts/check-aarch64.sh: the cross compiler and the emulator
 aarch64_pkgs=(g++-aarch64-linux-gnu qemu-user)
 
-pkgs=("${build_pkgs[@]}")
-[ "$what" = build ] || pkgs+=("${test_pkgs[@]}")
-[ "$what" = aarch64 ] && pkgs+=("${aarch64_pkgs[@]}")
+# the browser page (scripts/build-web.sh) and its tests (tests/web): emscripten
+# and node, the header-only libraries it compiles against, ImGui's version (its
+# sources come from the source package), the headless browser
+web_pkgs=(emscripten nodejs libeigen3-dev nlohmann-json3-dev libstb-dev libimgui-dev dpkg-dev xz-utils
+  chromium-headless-shell python3)
+
+case "$what" in
+  build) pkgs=("${build_pkgs[@]}") ;;
+  test) pkgs=("${build_pkgs[@]}" "${test_pkgs[@]}") ;;
+  web) pkgs=("${web_pkgs[@]}") ;;
+  all) pkgs=("${build_pkgs[@]}" "${test_pkgs[@]}" "${web_pkgs[@]}") ;;
+  aarch64) pkgs=("${build_pkgs[@]}" "${test_pkgs[@]}" "${web_pkgs[@]}" "${aarch64_pkgs[@]}") ;;
+  *) echo "install-deps.sh: unknown group '$what' (build, test, web, all or aarch64)" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${pkgs[@]}"; do

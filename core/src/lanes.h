@@ -271,6 +271,16 @@ inline Lanes square_root(const Lanes& v) {
   __m128d* out = reinterpret_cast<__m128d*>(&r);
   for (int h = 0; h < 4; ++h) out[h] = _mm_sqrt_pd(q[h]);
   return r;
+#elif defined(__wasm_simd128__)
+  // WebAssembly (the browser build): two lanes per instruction; the loop
+  // below stays scalar there
+  using Pair = double __attribute__((vector_size(2 * sizeof(double))));
+  Lanes r;
+  for (int k = 0; k < lane_count; k += 2) {
+    const Pair root = __builtin_wasm_sqrt_f64x2(Pair{v[k], v[k + 1]});
+    r[k] = root[0], r[k + 1] = root[1];
+  }
+  return r;
 #else
   Lanes r;
   for (int l = 0; l < lane_count; ++l) r[l] = std::sqrt(v[l]);
@@ -289,6 +299,11 @@ inline Lanes joined_lanes(const Lanes& a, const Lanes& b, int first) {
   // (first is a constant where the kernels call this: GCC then picks the shuffles)
   return __builtin_shuffle(a, b, LaneBits{0, 1, 2, 3, 4, 5, 6, 7} + first);
 #else
+#if defined(__wasm_simd128__)
+  // the browser build: shuffles for the row families' shifts, not a lane-by-lane select
+  if (first == 1) return __builtin_shufflevector(a, b, 1, 2, 3, 4, 5, 6, 7, 8);
+  if (first == 2) return __builtin_shufflevector(a, b, 2, 3, 4, 5, 6, 7, 8, 9);
+#endif
   Lanes r;
   for (int l = 0; l < lane_count; ++l) r[l] = l + first < lane_count ? a[l + first] : b[l + first - lane_count];
   return r;
