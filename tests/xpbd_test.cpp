@@ -14,10 +14,12 @@
 #include "clothsim/crossings.h"
 #include "clothsim/errors.h"
 #include "clothsim/scene.h"
+#include "clothsim/stage_team.h"
 #include "clothsim/step.h"
 #include "expect_vec3.h"
 #include "test_support.h"
 #include "xpbd/distance_constraints.h"
+#include "xpbd/self_contacts.h"
 
 namespace clothsim {
 namespace {
@@ -90,6 +92,60 @@ TEST(XpbdContactRule, TakesTwiceTheThicknessOrNinetyPercentOfTheSpacing) {
   const XpbdContactRule thin = xpbd_contact_rule(build_cloth_model(s.cloth));
   EXPECT_DOUBLE_EQ(thin.distance, 0.9 / 49);
   EXPECT_DOUBLE_EQ(thin.max_move, 0.45 / 49);
+}
+
+// A crumpled cloth's neighbour list against every pair tested by hand: all
+// pairs i < j within distance + margin but grid neighbours, in (i, j) order,
+// each at min(distance, its rest distance); and the list the steps give when
+// two or three threads share the masses is the same.
+TEST(XpbdNeighbours, TheListHoldsEveryNearPairInOrderForAnyThreadCount) {
+  Scene s = shipped_scene("selfCollision.json");
+  s.cloth.num_width_points = 17;
+  s.cloth.num_height_points = 13;
+  const ClothModel model = build_cloth_model(s.cloth);
+  ClothState state = model.initial_state();
+  const XpbdContactRule rule = xpbd_contact_rule(model);
+  // every mass into a box a few contact distances wide: many pairs, many cells
+  for (int i = 0; i < model.particle_count; ++i)
+    state.set(i, 0.08 * Vec3(std::sin(1.3 * i), std::cos(2.1 * i), std::sin(0.7 * i + 1)));
+  std::vector<std::pair<int, int>> expected;
+  std::vector<std::uint8_t> near(model.particle_count, 0);
+  const double reach = rule.distance + rule.margin;
+  for (int i = 0; i < model.particle_count; ++i)
+    for (int j = i + 1; j < model.particle_count; ++j) {
+      const bool grid_neighbours = std::abs(i % 17 - j % 17) <= 1 && std::abs(i / 17 - j / 17) <= 1;
+      const Vec3 d = state.get(i) - state.get(j);
+      if (grid_neighbours || d.x() * d.x() + d.y() * d.y() + d.z() * d.z() >= reach * reach) continue;
+      expected.emplace_back(i, j);
+      near[i] = near[j] = 1;
+    }
+  ASSERT_GT(expected.size(), 500u);
+  for (int threads = 1; threads <= 3; ++threads) {
+    XpbdWorkspace ws;
+    xpbd::sort_into_cells(model, state, rule, ws, threads);
+    for (int t = 0; t < threads; ++t) {
+      const Range r = share_of(model.particle_count, t, threads);
+      xpbd::find_pairs(model, state, rule, ws, t, r.begin, r.end);
+    }
+    xpbd::gather_pairs(ws, threads);
+    for (int t = 0; t < threads; ++t) {
+      const Range r = share_of(model.particle_count, t, threads);
+      xpbd::order_pairs(model, rule, ws, r.begin, r.end);
+    }
+    ASSERT_EQ(ws.pair_i.size(), expected.size()) << threads << " threads";
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      const auto [i, j] = expected[k];
+      ASSERT_EQ(ws.pair_i[k], i) << k;
+      ASSERT_EQ(ws.pair_j[k], j) << k;
+      EXPECT_EQ(ws.pair_distance[k],
+                std::min(rule.distance, (model.rest_position[i] - model.rest_position[j]).norm()));
+    }
+    EXPECT_EQ(ws.has_neighbours, near);
+  }
+  XpbdWorkspace one;  // the one-call build gives it too
+  xpbd::build_neighbours(model, state, rule, one);
+  EXPECT_EQ(one.pair_i.size(), expected.size());
+  EXPECT_TRUE(one.built);
 }
 
 // Every colour sweep against xpbd_distance over the same springs, one by one.
