@@ -20,12 +20,12 @@
 #define CLOTHSIM_SIMD_SSE4 1
 // x86-64-v4's instruction sets, as sets rather than an -march (a different
 // arch would stop GCC inlining the baseline header functions)
-#define CLOTHSIM_SIMD_ISA "avx512f,avx512dq,avx512vl,avx512bw,avx512cd,avx2,avx,fma,f16c,bmi,bmi2,lzcnt,movbe,popcnt,sse4.2"
+#define CLOTHSIM_SIMD_ISA "avx512f,avx512dq,avx512vl,avx512bw,avx512cd,avx2,avx,fma,bmi,bmi2,lzcnt,movbe,popcnt,sse4.2"
 #elif defined(CLOTHSIM_SIMD_TARGET_AVX2)
 #define CLOTHSIM_SIMD_NS avx2
 #define CLOTHSIM_SIMD_AVX2 1
 #define CLOTHSIM_SIMD_SSE4 1
-#define CLOTHSIM_SIMD_ISA "avx2,avx,fma,f16c,bmi,bmi2,lzcnt,movbe,popcnt,sse4.2"  // x86-64-v3's
+#define CLOTHSIM_SIMD_ISA "avx2,avx,fma,bmi,bmi2,lzcnt,movbe,popcnt,sse4.2"  // x86-64-v3's less f16c (no half floats here; clang 14 cannot test for it)
 #elif defined(CLOTHSIM_SIMD_TARGET_SSE4)
 #define CLOTHSIM_SIMD_NS sse4
 #define CLOTHSIM_SIMD_SSE4 1

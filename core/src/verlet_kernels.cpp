@@ -299,7 +299,8 @@ void collide_static_range(const ClothModel& model, const Shape& shape, MayTouch 
     std::uint8_t touch[chunk];
     for (int q = 0; q < len; ++q) {
       const int i = start + q;
-      touch[q] = may_touch(x[i], y[i], z[i], lx[i], ly[i], lz[i]) & !model.pinned[i];
+      // & on ints, not &&: no branch, so the loop vectorises
+      touch[q] = static_cast<int>(may_touch(x[i], y[i], z[i], lx[i], ly[i], lz[i])) & static_cast<int>(!model.pinned[i]);
     }
     for (int q = 0; q < len; ++q)
       if (touch[q]) state.set(start + q, collide_shape(shape, state.get(start + q), state.get_last(start + q)));
