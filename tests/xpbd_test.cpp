@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <limits>
 
 #include "clothsim/cloth_metrics.h"
 #include "clothsim/crossings.h"
@@ -94,31 +95,40 @@ TEST(XpbdContactRule, TakesTwiceTheThicknessOrNinetyPercentOfTheSpacing) {
   EXPECT_DOUBLE_EQ(thin.max_move, 0.45 / 49);
 }
 
+// Every pair i < j of a 17-wide cloth within `reach` but grid neighbours, by hand.
+std::vector<std::pair<int, int>> near_pairs_by_hand(const ClothState& state, double reach) {
+  std::vector<std::pair<int, int>> pairs;
+  for (int i = 0; i < state.particle_count(); ++i)
+    for (int j = i + 1; j < state.particle_count(); ++j) {
+      const bool grid_neighbours = std::abs(i % 17 - j % 17) <= 1 && std::abs(i / 17 - j / 17) <= 1;
+      const Vec3 d = state.get(i) - state.get(j);
+      if (!grid_neighbours && d.x() * d.x() + d.y() * d.y() + d.z() * d.z() < reach * reach)
+        pairs.emplace_back(i, j);
+    }
+  return pairs;
+}
+
+ClothModel neighbour_test_cloth() {
+  Scene s = shipped_scene("selfCollision.json");
+  s.cloth.num_width_points = 17;
+  s.cloth.num_height_points = 13;
+  return build_cloth_model(s.cloth);
+}
+
 // A crumpled cloth's neighbour list against every pair tested by hand: all
 // pairs i < j within distance + margin but grid neighbours, in (i, j) order,
 // each at min(distance, its rest distance); and the list the steps give when
 // two or three threads share the masses is the same.
 TEST(XpbdNeighbours, TheListHoldsEveryNearPairInOrderForAnyThreadCount) {
-  Scene s = shipped_scene("selfCollision.json");
-  s.cloth.num_width_points = 17;
-  s.cloth.num_height_points = 13;
-  const ClothModel model = build_cloth_model(s.cloth);
+  const ClothModel model = neighbour_test_cloth();
   ClothState state = model.initial_state();
   const XpbdContactRule rule = xpbd_contact_rule(model);
   // every mass into a box a few contact distances wide: many pairs, many cells
   for (int i = 0; i < model.particle_count; ++i)
     state.set(i, 0.08 * Vec3(std::sin(1.3 * i), std::cos(2.1 * i), std::sin(0.7 * i + 1)));
-  std::vector<std::pair<int, int>> expected;
+  const std::vector<std::pair<int, int>> expected = near_pairs_by_hand(state, rule.distance + rule.margin);
   std::vector<std::uint8_t> near(model.particle_count, 0);
-  const double reach = rule.distance + rule.margin;
-  for (int i = 0; i < model.particle_count; ++i)
-    for (int j = i + 1; j < model.particle_count; ++j) {
-      const bool grid_neighbours = std::abs(i % 17 - j % 17) <= 1 && std::abs(i / 17 - j / 17) <= 1;
-      const Vec3 d = state.get(i) - state.get(j);
-      if (grid_neighbours || d.x() * d.x() + d.y() * d.y() + d.z() * d.z() >= reach * reach) continue;
-      expected.emplace_back(i, j);
-      near[i] = near[j] = 1;
-    }
+  for (const auto& [i, j] : expected) near[i] = near[j] = 1;
   ASSERT_GT(expected.size(), 500u);
   for (int threads = 1; threads <= 3; ++threads) {
     XpbdWorkspace ws;
@@ -146,6 +156,34 @@ TEST(XpbdNeighbours, TheListHoldsEveryNearPairInOrderForAnyThreadCount) {
   xpbd::build_neighbours(model, state, rule, one);
   EXPECT_EQ(one.pair_i.size(), expected.size());
   EXPECT_TRUE(one.built);
+}
+
+// Masses spread over a kilometre, a few of them not finite: the grid's cells
+// grow so the box holds at most 8 a mass, and the list is still every near
+// pair (none with a mass that is not finite).
+TEST(XpbdNeighbours, AWideOrBrokenCloudGrowsTheCellsAndMissesNoPair) {
+  const ClothModel model = neighbour_test_cloth();
+  ClothState state = model.initial_state();
+  const XpbdContactRule rule = xpbd_contact_rule(model);
+  const int n = model.particle_count;
+  for (int i = 0; i < n; ++i)  // clumps of masses near points up to 1 km apart
+    state.set(i, Vec3(1000.0 * (i % 5) / 4, 0.0, 0.0) +
+                     0.05 * Vec3(std::sin(1.3 * i), std::cos(2.1 * i), std::sin(0.7 * i + 1)));
+  state.set(3, Vec3(std::nan(""), 0.0, 0.0));
+  state.set(8, Vec3(0.0, std::numeric_limits<double>::infinity(), 0.0));
+  const std::vector<std::pair<int, int>> expected = near_pairs_by_hand(state, rule.distance + rule.margin);
+  ASSERT_GT(expected.size(), 100u);
+  XpbdWorkspace ws;
+  xpbd::build_neighbours(model, state, rule, ws);
+  EXPECT_GT(ws.cell_size, rule.distance + rule.margin);
+  EXPECT_LE(double(ws.grid_cells[0]) * ws.grid_cells[1] * ws.grid_cells[2], 8.0 * n + 64);
+  ASSERT_EQ(ws.pair_i.size(), expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    ASSERT_EQ(ws.pair_i[k], expected[k].first) << k;
+    ASSERT_EQ(ws.pair_j[k], expected[k].second) << k;
+  }
+  EXPECT_EQ(ws.has_neighbours[3], 0);
+  EXPECT_EQ(ws.has_neighbours[8], 0);
 }
 
 // Every colour sweep against xpbd_distance over the same springs, one by one.

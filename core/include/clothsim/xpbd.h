@@ -53,14 +53,15 @@ struct XpbdWorkspace {
   Coords built_at;                           // positions when the list was built
   bool built = false;
   std::uint64_t builds = 0;  // rebuilds since the workspace was made (a test reads it)
-  // the hash behind the build: masses sorted by cell
-  struct Cell {
-    std::int64_t x, y, z;
-  };
-  std::vector<Cell> mass_cell;
-  std::vector<std::uint32_t> cell_start, cell_entries;
-  std::vector<std::uint64_t> entry_cell;
-  std::vector<std::array<double, 3>> entry_position;
+  // the grid behind the build: a box of cells around the cloth, the masses
+  // sorted by cell (the z cells of one x, y column in a row), each entry
+  // with its own copy of the position so a cell's masses are read in a row
+  std::array<double, 3> grid_origin{};
+  double cell_size = 0.0;
+  std::array<std::uint32_t, 3> grid_cells{};  // along x, y, z
+  std::vector<std::uint32_t> mass_cell, mass_entry;  // per mass: its cell, its entry
+  std::vector<std::uint32_t> cell_start, cell_entries;  // per cell: first entry; per entry: the mass
+  Coords entry_position;
   // each thread's pairs (i << 32 | j) found in a build, and where each i's
   // pairs start in the list (and a cursor for filling it)
   std::vector<std::vector<std::uint64_t>> thread_pairs;

@@ -1,8 +1,8 @@
 #include "self_contacts.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
+#include <limits>
 
 namespace clothsim {
 
@@ -57,30 +57,52 @@ int xpbd_default_substeps(const ClothSpec& cloth, int frames_per_sec) {
 namespace xpbd {
 namespace {
 
-using Cell = XpbdWorkspace::Cell;
-
-// Clamped to a million cells either way (NaN too), so the conversion is defined.
-std::int64_t cell_index(double v, double size) {
-  const double c = std::floor(v / size);
-  return static_cast<std::int64_t>(c > -1e6 ? std::min(c, 1e6) : -1e6);
+// The grid's box: the bounds of the finite positions, in cells of at least
+// `reach` (so a pair within reach lies in one 3 x 3 x 3 block of cells),
+// made larger while the box would hold more than 8 cells a mass (a cloth
+// spread wide, or blown up).
+void place_grid(const ClothState& state, double reach, XpbdWorkspace& ws) {
+  const int n = state.particle_count();
+  std::array<double, 3> lo{0.0, 0.0, 0.0}, hi{0.0, 0.0, 0.0};
+  bool any = false;
+  for (int i = 0; i < n; ++i) {
+    const double p[3] = {state.position[0][i], state.position[1][i], state.position[2][i]};
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) continue;
+    for (int axis = 0; axis < 3; ++axis) {
+      lo[axis] = any ? std::min(lo[axis], p[axis]) : p[axis];
+      hi[axis] = any ? std::max(hi[axis], p[axis]) : p[axis];
+    }
+    any = true;
+  }
+  const double most = 8.0 * n + 64.0;
+  double size = reach;
+  std::array<double, 3> cells{1.0, 1.0, 1.0};
+  for (int tries = 0;; ++tries) {
+    for (int axis = 0; axis < 3; ++axis) cells[axis] = std::floor((hi[axis] - lo[axis]) / size) + 1.0;
+    if (cells[0] * cells[1] * cells[2] <= most) break;  // false for NaN too
+    if (tries == 200) {  // bounds beyond any size: one cell
+      size = std::numeric_limits<double>::infinity();
+      cells = {1.0, 1.0, 1.0};
+      break;
+    }
+    size *= 1.25;
+  }
+  ws.grid_origin = lo;
+  ws.cell_size = size;
+  for (int axis = 0; axis < 3; ++axis) ws.grid_cells[axis] = static_cast<std::uint32_t>(cells[axis]);
 }
 
-Cell cell_of(double x, double y, double z, double size) {
-  return {cell_index(x, size), cell_index(y, size), cell_index(z, size)};
-}
-
-// 21 bits per axis: distinct for every cell within a million cells of the origin.
-std::uint64_t pack(const Cell& c) {
-  constexpr std::int64_t bias = 1 << 20, mask = (1 << 21) - 1;
-  return (static_cast<std::uint64_t>((c.x + bias) & mask) << 42) |
-         (static_cast<std::uint64_t>((c.y + bias) & mask) << 21) |
-         static_cast<std::uint64_t>((c.z + bias) & mask);
-}
-
-std::uint32_t bucket_of(const Cell& c, std::uint32_t mask) {
-  const auto h = static_cast<std::uint64_t>(c.x * 92837111) ^ static_cast<std::uint64_t>(c.y * 689287499) ^
-                 static_cast<std::uint64_t>(c.z * 283923481);
-  return static_cast<std::uint32_t>(h) & mask;
+// The cell holding a position; a position that is not finite goes in cell 0
+// and is near nothing.
+std::uint32_t cell_of(const XpbdWorkspace& ws, double x, double y, double z) {
+  const double p[3] = {x, y, z};
+  std::uint32_t c[3] = {0, 0, 0};
+  for (int axis = 0; axis < 3; ++axis) {
+    const double at = std::floor((p[axis] - ws.grid_origin[axis]) / ws.cell_size);
+    if (!(at >= 0.0)) return 0;
+    c[axis] = std::min(ws.grid_cells[axis] - 1, static_cast<std::uint32_t>(std::min(at, 4e9)));
+  }
+  return (c[0] * ws.grid_cells[1] + c[1]) * ws.grid_cells[2] + c[2];
 }
 
 }  // namespace
@@ -107,65 +129,74 @@ bool neighbours_still_valid(const ClothState& state, const XpbdWorkspace& ws, co
 void sort_into_cells(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
                      XpbdWorkspace& ws, int threads) {
   const int n = model.particle_count;
-  const double reach = rule.distance + rule.margin;
-  const std::uint32_t buckets = std::bit_ceil(static_cast<std::uint32_t>(2 * n));
-  const std::uint32_t mask = buckets - 1;
-  ws.cell_start.assign(buckets + 1, 0);
+  place_grid(state, rule.distance + rule.margin, ws);
+  const std::uint32_t cells = ws.grid_cells[0] * ws.grid_cells[1] * ws.grid_cells[2];
+  ws.cell_start.assign(cells + 1, 0);
   ws.cell_entries.resize(n);
-  ws.entry_cell.resize(n);
   ws.mass_cell.resize(n);
-  ws.entry_position.resize(n);
+  ws.mass_entry.resize(n);
   ws.has_neighbours.resize(n);
-  for (int axis = 0; axis < 3; ++axis) ws.built_at[axis].resize(n);
+  for (int axis = 0; axis < 3; ++axis) {
+    ws.entry_position[axis].resize(n);
+    ws.built_at[axis].resize(n);
+  }
   if (ws.thread_pairs.size() < static_cast<std::size_t>(threads)) ws.thread_pairs.resize(threads);
   const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
-  // counting sort of the masses by bucket: counts, their running sums (each
-  // bucket's end), then each mass placed just below its bucket's end, which
-  // leaves cell_start[b] at bucket b's start
+  // counting sort of the masses by cell: counts, their running sums (each
+  // cell's end), then each mass placed just below its cell's end, which
+  // leaves cell_start[c] at cell c's start and a cell's masses by index
   for (int i = 0; i < n; ++i) {
-    ws.mass_cell[i] = cell_of(x[i], y[i], z[i], reach);
-    ++ws.cell_start[bucket_of(ws.mass_cell[i], mask)];
+    ws.mass_cell[i] = cell_of(ws, x[i], y[i], z[i]);
+    ++ws.cell_start[ws.mass_cell[i]];
   }
-  for (std::uint32_t b = 1; b <= buckets; ++b) ws.cell_start[b] += ws.cell_start[b - 1];
+  for (std::uint32_t c = 1; c <= cells; ++c) ws.cell_start[c] += ws.cell_start[c - 1];
   for (int i = n - 1; i >= 0; --i) {
-    const std::uint32_t slot = --ws.cell_start[bucket_of(ws.mass_cell[i], mask)];
+    const std::uint32_t slot = --ws.cell_start[ws.mass_cell[i]];
     ws.cell_entries[slot] = i;
-    ws.entry_cell[slot] = pack(ws.mass_cell[i]);
-    ws.entry_position[slot] = {x[i], y[i], z[i]};
+    ws.mass_entry[i] = slot;
+    ws.entry_position[0][slot] = x[i];
+    ws.entry_position[1][slot] = y[i];
+    ws.entry_position[2][slot] = z[i];
   }
 }
 
 void find_pairs(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws,
                 int thread, int begin, int end) {
   const double reach = rule.distance + rule.margin, reach2 = reach * reach;
-  const std::uint32_t mask = static_cast<std::uint32_t>(ws.cell_start.size() - 2);
   const int width = model.num_width_points;
-  const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
+  const std::uint32_t nx = ws.grid_cells[0], ny = ws.grid_cells[1], nz = ws.grid_cells[2];
+  const double *ex = ws.entry_position[0].data(), *ey = ws.entry_position[1].data(),
+               *ez = ws.entry_position[2].data();
   std::vector<std::uint64_t>& out = ws.thread_pairs[thread];
   out.clear();
-  // each mass against its own cell's later masses (by index) and every mass
-  // of the 13 cells of the forward half of its 3 x 3 x 3 block: each pair once
   for (int i = begin; i < end; ++i) {
-    const Cell c = ws.mass_cell[i];
-    const double xi = x[i], yi = y[i], zi = z[i];
-    for (int k = 0; k < 14; ++k) {
-      // cell 13 of the block is its centre; 14 .. 26 the forward half
-      const int m = 13 + k;
-      const Cell nc{c.x + m % 3 - 1, c.y + m / 3 % 3 - 1, c.z + m / 9 - 1};
-      const std::uint64_t key = pack(nc);
-      const std::uint32_t b = bucket_of(nc, mask);
-      for (std::uint32_t e = ws.cell_start[b]; e < ws.cell_start[b + 1]; ++e) {
-        // the entry's own copy of the position: a bucket's masses read in a row
-        const auto& q = ws.entry_position[e];
-        const double dx = xi - q[0], dy = yi - q[1], dz = zi - q[2];
-        if (dx * dx + dy * dy + dz * dz >= reach2 || ws.entry_cell[e] != key) continue;
+    const std::uint32_t cell = ws.mass_cell[i], cz = cell % nz, cy = cell / nz % ny, cx = cell / nz / ny;
+    const double xi = state.position[0][i], yi = state.position[1][i], zi = state.position[2][i];
+    const int column = i % width, row = i / width;
+    // the masses of entries [first, last) near i, but for its grid
+    // neighbours (one row or column apart), which its springs hold
+    const auto scan = [&](std::uint32_t first, std::uint32_t last) {
+      for (std::uint32_t e = first; e < last; ++e) {
+        const double dx = xi - ex[e], dy = yi - ey[e], dz = zi - ez[e];
+        if (!(dx * dx + dy * dy + dz * dz < reach2)) continue;
         const int j = static_cast<int>(ws.cell_entries[e]);
-        if (k == 0 && j <= i) continue;
-        // grid neighbours (one row or column apart) are held by their springs
-        if (std::abs(i % width - j % width) <= 1 && std::abs(i / width - j / width) <= 1) continue;
+        if (std::abs(column - j % width) <= 1 && std::abs(row - j / width) <= 1) continue;
         const int lo = std::min(i, j), hi = std::max(i, j);
         out.push_back(static_cast<std::uint64_t>(lo) << 32 | static_cast<std::uint32_t>(hi));
       }
+    };
+    // the forward half of i's 3 x 3 x 3 block, so each pair is tested once:
+    // its own cell's later entries and the cell above, in a row, then the
+    // three cells (z - 1 .. z + 1, again in a row) of four of the eight
+    // columns around
+    const std::uint32_t z_first = cz == 0 ? 0 : cz - 1, z_last = std::min(cz + 1, nz - 1);
+    scan(ws.mass_entry[i] + 1, ws.cell_start[cell - cz + z_last + 1]);
+    constexpr int forward[4][2] = {{0, 1}, {1, -1}, {1, 0}, {1, 1}};
+    for (const auto& [dx, dy] : forward) {
+      const std::int64_t ax = static_cast<std::int64_t>(cx) + dx, ay = static_cast<std::int64_t>(cy) + dy;
+      if (ax >= nx || ay < 0 || ay >= ny) continue;
+      const auto base = static_cast<std::uint32_t>((ax * ny + ay) * nz);
+      scan(ws.cell_start[base + z_first], ws.cell_start[base + z_last + 1]);
     }
     for (int axis = 0; axis < 3; ++axis) ws.built_at[axis][i] = state.position[axis][i];
   }
