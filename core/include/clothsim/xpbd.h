@@ -58,8 +58,8 @@ struct XpbdWorkspace {
   // with its own copy of the position so a cell's masses are read in a row
   std::array<double, 3> grid_origin{};
   double cell_size = 0.0;
-  std::array<std::uint32_t, 3> grid_cells{};  // along x, y, z
-  std::vector<std::uint32_t> mass_cell, mass_entry;  // per mass: its cell, its entry
+  std::array<std::uint32_t, 3> grid_cells{};            // along x, y, z
+  std::vector<std::uint32_t> mass_cell, mass_entry;     // per mass: its cell, its entry
   std::vector<std::uint32_t> cell_start, cell_entries;  // per cell: first entry; per entry: the mass
   Coords entry_position;
   // each thread's pairs (i << 32 | j) found in a build, and where each i's

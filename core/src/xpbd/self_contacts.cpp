@@ -80,7 +80,7 @@ void place_grid(const ClothState& state, double reach, XpbdWorkspace& ws) {
   for (int tries = 0;; ++tries) {
     for (int axis = 0; axis < 3; ++axis) cells[axis] = std::floor((hi[axis] - lo[axis]) / size) + 1.0;
     if (cells[0] * cells[1] * cells[2] <= most) break;  // false for NaN too
-    if (tries == 200) {  // bounds beyond any size: one cell
+    if (tries == 200) {                                 // bounds beyond any size: one cell
       size = std::numeric_limits<double>::infinity();
       cells = {1.0, 1.0, 1.0};
       break;
