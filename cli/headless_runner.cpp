@@ -154,7 +154,9 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
                            {"reason", instability.reason}};
   }
   if (scene.params.solver == Solver::xpbd)
-    summary["xpbd"] = {{"neighbour_builds", ws.xpbd.builds}, {"neighbour_pairs", ws.xpbd.pair_i.size()}};
+    summary["xpbd"] = {{"neighbour_builds", ws.xpbd.builds},
+                       {"neighbour_searches", ws.xpbd.searches},
+                       {"neighbour_pairs", ws.xpbd.pair_i.size()}};
   const StepProfile& prof = ws.profile;
   summary["stage_ms_per_step"] = {
       {"forces", 1e3 * prof.forces / std::max<double>(1, prof.steps)},

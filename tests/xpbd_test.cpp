@@ -132,7 +132,7 @@ TEST(XpbdNeighbours, TheListHoldsEveryNearPairInOrderForAnyThreadCount) {
   ASSERT_GT(expected.size(), 500u);
   for (int threads = 1; threads <= 3; ++threads) {
     XpbdWorkspace ws;
-    xpbd::sort_into_cells(model, state, rule, ws, threads);
+    xpbd::sort_into_cells(model, state, rule, 0.0, ws, threads);
     for (int t = 0; t < threads; ++t) {
       const Range r = share_of(model.particle_count, t, threads);
       xpbd::find_pairs(model, state, rule, ws, t, r.begin, r.end);
@@ -142,6 +142,8 @@ TEST(XpbdNeighbours, TheListHoldsEveryNearPairInOrderForAnyThreadCount) {
       const Range r = share_of(model.particle_count, t, threads);
       xpbd::order_pairs(model, rule, ws, r.begin, r.end);
     }
+    xpbd::finish_search(ws);
+    xpbd::select_pairs(state, rule, ws);
     ASSERT_EQ(ws.pair_i.size(), expected.size()) << threads << " threads";
     for (std::size_t k = 0; k < expected.size(); ++k) {
       const auto [i, j] = expected[k];
@@ -156,6 +158,42 @@ TEST(XpbdNeighbours, TheListHoldsEveryNearPairInOrderForAnyThreadCount) {
   xpbd::build_neighbours(model, state, rule, one);
   EXPECT_EQ(one.pair_i.size(), expected.size());
   EXPECT_TRUE(one.built);
+}
+
+// A search reaching the slack farther, then every mass moved by up to a
+// quarter of the slack: the list made from its candidates is the list a
+// new search finds, and the candidates stop holding once masses move apart
+// by more than the slack, or the rule changes.
+TEST(XpbdNeighbours, ListsFromASearchWithSlackAreTheListsOfANewSearch) {
+  const ClothModel model = neighbour_test_cloth();
+  ClothState state = model.initial_state();
+  const XpbdContactRule rule = xpbd_contact_rule(model);
+  ASSERT_DOUBLE_EQ(rule.slack, 0.5 * rule.margin);
+  for (int i = 0; i < model.particle_count; ++i)
+    state.set(i, 0.08 * Vec3(std::sin(1.3 * i), std::cos(2.1 * i), std::sin(0.7 * i + 1)));
+  XpbdWorkspace reused;
+  xpbd::build_neighbours(model, state, rule, reused, rule.slack);
+  for (int i = 0; i < model.particle_count; ++i)  // each mass up to slack / 4 along each axis
+    state.set(i, state.get(i) + 0.25 / std::sqrt(3.0) * rule.slack *
+                                    Vec3(std::sin(5.1 * i), std::cos(3.7 * i), std::sin(2.3 * i + 2)));
+  ASSERT_TRUE(xpbd::candidates_still_valid(model, state, rule, reused));
+  xpbd::select_pairs(state, rule, reused);
+  XpbdWorkspace fresh;
+  xpbd::build_neighbours(model, state, rule, fresh);
+  ASSERT_GT(fresh.pair_i.size(), 500u);
+  EXPECT_LT(fresh.pair_i.size(), reused.candidate_i.size());
+  EXPECT_EQ(reused.pair_i, fresh.pair_i);
+  EXPECT_EQ(reused.pair_j, fresh.pair_j);
+  EXPECT_EQ(reused.pair_distance, fresh.pair_distance);
+  EXPECT_EQ(reused.has_neighbours, fresh.has_neighbours);
+  EXPECT_EQ(reused.searches, 1u);
+  EXPECT_EQ(reused.builds, 2u);
+  XpbdContactRule wider = rule;
+  wider.distance *= 1.5;
+  EXPECT_FALSE(xpbd::candidates_still_valid(model, state, wider, reused));
+  state.set(7, state.get(7) + Vec3(0.75 * rule.slack, 0.0, 0.0));  // 7 and 9: 1.5 slack relative to each other
+  state.set(9, state.get(9) - Vec3(0.75 * rule.slack, 0.0, 0.0));
+  EXPECT_FALSE(xpbd::candidates_still_valid(model, state, rule, reused));
 }
 
 // Masses spread over a kilometre, a few of them not finite: the grid's cells
@@ -329,12 +367,14 @@ TEST(XpbdSolver, AThinClothFoldsWithoutPassingThroughItself) {
   EXPECT_EQ(worst, 0);
 }
 
-TEST(XpbdSolver, ANeighbourListIsBuiltOncePerFrameAtRest) {
+// At rest a frame makes one list, from the candidates of an earlier search.
+TEST(XpbdSolver, ANeighbourListIsMadeOncePerFrameAtRestWithoutASearch) {
   Sim run(as_xpbd(shipped_scene("pinned2.json")));
   run.seconds(4.0);
-  const std::uint64_t before = run.ws.xpbd.builds;
+  const std::uint64_t lists = run.ws.xpbd.builds, searches = run.ws.xpbd.searches;
   run.frames(10);
-  EXPECT_EQ(run.ws.xpbd.builds - before, 10u);
+  EXPECT_EQ(run.ws.xpbd.builds - lists, 10u);
+  EXPECT_EQ(run.ws.xpbd.searches - searches, 0u);
 }
 
 // Every shipped scene steps under xpbd: finite, outside its static spheres

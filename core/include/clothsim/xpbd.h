@@ -29,6 +29,7 @@ struct XpbdContactRule {
   double distance = 0;  // m: two masses not joined by a spring stay this far apart
   double margin = 0;    // m: neighbour lists hold pairs within distance + margin
   double max_move = 0;  // m: a mass with neighbours moves at most this far in a substep's prediction
+  double slack = 0;     // m: a frame's search reaches this much farther, for later frames to reuse
 };
 
 // distance = max(2 thickness, 0.9 x the grid spacing): 2 thickness where
@@ -36,7 +37,7 @@ struct XpbdContactRule {
 // cell of the grid (the farthest point of a cell stretched to the limit is
 // 0.78 spacings from its nearest corner); margin = distance;
 // max_move = distance / 2, so two masses close in by at most one distance a
-// substep and no contact is stepped over.
+// substep and no contact is stepped over; slack = margin / 2.
 XpbdContactRule xpbd_contact_rule(const ClothModel& model);
 // The same rule for a cloth not built yet.
 XpbdContactRule xpbd_contact_rule(const ClothSpec& cloth);
@@ -52,7 +53,23 @@ struct XpbdWorkspace {
   std::vector<std::uint8_t> has_neighbours;  // per mass: in some pair (its prediction is capped)
   Coords built_at;                           // positions when the list was built
   bool built = false;
-  std::uint64_t builds = 0;  // rebuilds since the workspace was made (a test reads it)
+  std::uint64_t builds = 0;  // lists made since the workspace was made (a test reads it)
+  // the pairs the last grid search found, within distance + margin +
+  // candidate_slack of each other at candidates_at, in the list's order:
+  // while no two masses have closed in by more than the slack since, every
+  // list is made from them
+  std::vector<int> candidate_i, candidate_j;
+  std::vector<double> candidate_distance;
+  Coords candidates_at;
+  double candidate_slack = 0.0;
+  // what the candidates depend on besides the positions
+  struct SearchBasis {
+    double distance = 0.0, margin = 0.0, width = 0.0, height = 0.0;
+    int num_width_points = 0, particle_count = 0;
+    bool operator==(const SearchBasis&) const = default;
+  } candidate_basis;
+  bool searched = false;
+  std::uint64_t searches = 0;  // grid searches since the workspace was made
   // the grid behind the build: a box of cells around the cloth, the masses
   // sorted by cell (the z cells of one x, y column in a row), each entry
   // with its own copy of the position so a cell's masses are read in a row

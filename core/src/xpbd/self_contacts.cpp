@@ -34,6 +34,7 @@ XpbdContactRule contact_rule(double width, double height, int nw, int nh, double
   rule.distance = std::max(2.0 * thickness, 0.9 * std::min(spacing_x, spacing_y));
   rule.margin = rule.distance;
   rule.max_move = 0.5 * rule.distance;
+  rule.slack = 0.5 * rule.margin;
   return rule;
 }
 
@@ -107,29 +108,49 @@ std::uint32_t cell_of(const XpbdWorkspace& ws, double x, double y, double z) {
 
 }  // namespace
 
-bool neighbours_still_valid(const ClothState& state, const XpbdWorkspace& ws, const XpbdContactRule& rule) {
-  if (!ws.built) return false;
+namespace {
+
+// Whether no two masses have moved more than `margin` closer since `at`:
+// two tests, either enough: every mass within margin / 2 of where it was
+// (a cloth held by its pins), or every displacement within a box whose
+// diagonal is the margin (a cloth moving as a whole).
+bool moved_less_than(const ClothState& state, const Coords& at, double margin) {
   const int n = state.particle_count();
-  // two tests, either enough: every mass within margin / 2 of where it was
-  // (a cloth held by its pins), or every displacement within a box whose
-  // diagonal is the margin (a cloth moving as a whole)
   double farthest2 = 0.0;
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
   for (int i = 0; i < n; ++i) {
-    const Vec3 moved(state.position[0][i] - ws.built_at[0][i], state.position[1][i] - ws.built_at[1][i],
-                     state.position[2][i] - ws.built_at[2][i]);
+    const Vec3 moved(state.position[0][i] - at[0][i], state.position[1][i] - at[1][i],
+                     state.position[2][i] - at[2][i]);
     farthest2 = std::max(farthest2, moved.squaredNorm());
     lo = lo.cwiseMin(moved);
     hi = hi.cwiseMax(moved);
   }
   // NaN compares false: an unusable state rebuilds (and the stepper reports it)
-  return 4.0 * farthest2 <= rule.margin * rule.margin || (hi - lo).squaredNorm() <= rule.margin * rule.margin;
+  return 4.0 * farthest2 <= margin * margin || (hi - lo).squaredNorm() <= margin * margin;
+}
+
+XpbdWorkspace::SearchBasis search_basis(const ClothModel& model, const XpbdContactRule& rule) {
+  return {rule.distance, rule.margin, model.width, model.height, model.num_width_points, model.particle_count};
+}
+
+}  // namespace
+
+bool neighbours_still_valid(const ClothState& state, const XpbdWorkspace& ws, const XpbdContactRule& rule) {
+  return ws.built && moved_less_than(state, ws.built_at, rule.margin);
+}
+
+bool candidates_still_valid(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
+                            const XpbdWorkspace& ws) {
+  return ws.searched && ws.candidate_basis == search_basis(model, rule) &&
+         moved_less_than(state, ws.candidates_at, ws.candidate_slack);
 }
 
 void sort_into_cells(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
-                     XpbdWorkspace& ws, int threads) {
+                     double slack, XpbdWorkspace& ws, int threads) {
   const int n = model.particle_count;
-  place_grid(state, rule.distance + rule.margin, ws);
+  ws.candidate_slack = slack;
+  ws.candidate_basis = search_basis(model, rule);
+  place_grid(state, rule.distance + rule.margin + slack, ws);
   const std::uint32_t cells = ws.grid_cells[0] * ws.grid_cells[1] * ws.grid_cells[2];
   ws.cell_start.assign(cells + 1, 0);
   ws.cell_entries.resize(n);
@@ -138,7 +159,7 @@ void sort_into_cells(const ClothModel& model, const ClothState& state, const Xpb
   ws.has_neighbours.resize(n);
   for (int axis = 0; axis < 3; ++axis) {
     ws.entry_position[axis].resize(n);
-    ws.built_at[axis].resize(n);
+    ws.candidates_at[axis].resize(n);
   }
   if (ws.thread_pairs.size() < static_cast<std::size_t>(threads)) ws.thread_pairs.resize(threads);
   const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
@@ -162,7 +183,7 @@ void sort_into_cells(const ClothModel& model, const ClothState& state, const Xpb
 
 void find_pairs(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws,
                 int thread, int begin, int end) {
-  const double reach = rule.distance + rule.margin, reach2 = reach * reach;
+  const double reach = rule.distance + rule.margin + ws.candidate_slack, reach2 = reach * reach;
   const int width = model.num_width_points;
   const std::uint32_t nx = ws.grid_cells[0], ny = ws.grid_cells[1], nz = ws.grid_cells[2];
   const double *ex = ws.entry_position[0].data(), *ey = ws.entry_position[1].data(),
@@ -198,7 +219,7 @@ void find_pairs(const ClothModel& model, const ClothState& state, const XpbdCont
       const auto base = static_cast<std::uint32_t>((ax * ny + ay) * nz);
       scan(ws.cell_start[base + z_first], ws.cell_start[base + z_last + 1]);
     }
-    for (int axis = 0; axis < 3; ++axis) ws.built_at[axis][i] = state.position[axis][i];
+    for (int axis = 0; axis < 3; ++axis) ws.candidates_at[axis][i] = state.position[axis][i];
   }
 }
 
@@ -206,9 +227,9 @@ void gather_pairs(XpbdWorkspace& ws, int threads) {
   const std::size_t n = ws.has_neighbours.size();
   std::size_t total = 0;
   for (int t = 0; t < threads; ++t) total += ws.thread_pairs[t].size();
-  ws.pair_i.resize(total);
-  ws.pair_j.resize(total);
-  ws.pair_distance.resize(total);
+  ws.candidate_i.resize(total);
+  ws.candidate_j.resize(total);
+  ws.candidate_distance.resize(total);
   // a counting sort by i: each i's pairs counted, the running sums (where
   // each i's pairs end), then each pair placed just below its i's end,
   // which leaves pair_start[i] at i's first pair
@@ -216,44 +237,64 @@ void gather_pairs(XpbdWorkspace& ws, int threads) {
   for (int t = 0; t < threads; ++t)
     for (std::uint64_t key : ws.thread_pairs[t]) ++ws.pair_start[(key >> 32) + 1];
   for (std::size_t i = 1; i <= n; ++i) ws.pair_start[i] += ws.pair_start[i - 1];
-  std::fill(ws.has_neighbours.begin(), ws.has_neighbours.end(), 0);
   ws.pair_fill.assign(ws.pair_start.begin(), ws.pair_start.end() - 1);
   for (int t = 0; t < threads; ++t)
     for (std::uint64_t key : ws.thread_pairs[t]) {
       const auto i = static_cast<std::size_t>(key >> 32);
-      const auto j = static_cast<int>(key & 0xffffffffu);
       const std::size_t at = ws.pair_fill[i]++;
-      ws.pair_i[at] = static_cast<int>(i);
-      ws.pair_j[at] = j;
-      ws.has_neighbours[i] = ws.has_neighbours[j] = 1;
+      ws.candidate_i[at] = static_cast<int>(i);
+      ws.candidate_j[at] = static_cast<int>(key & 0xffffffffu);
     }
 }
 
 void order_pairs(const ClothModel& model, const XpbdContactRule& rule, XpbdWorkspace& ws, int begin, int end) {
-  // each i's pairs by j: the list in (i, j) order, whatever the threads found first
+  // each i's pairs by j: the candidates in (i, j) order, whatever the threads found first
   for (int i = begin; i < end; ++i) {
     const std::size_t first = ws.pair_start[i], last = ws.pair_start[i + 1];
-    std::sort(ws.pair_j.begin() + static_cast<std::ptrdiff_t>(first),
-              ws.pair_j.begin() + static_cast<std::ptrdiff_t>(last));
+    std::sort(ws.candidate_j.begin() + static_cast<std::ptrdiff_t>(first),
+              ws.candidate_j.begin() + static_cast<std::ptrdiff_t>(last));
     for (std::size_t k = first; k < last; ++k) {
-      const double rest = (model.rest_position[i] - model.rest_position[ws.pair_j[k]]).norm();
-      ws.pair_distance[k] = std::min(rule.distance, rest);
+      const double rest = (model.rest_position[i] - model.rest_position[ws.candidate_j[k]]).norm();
+      ws.candidate_distance[k] = std::min(rule.distance, rest);
     }
   }
 }
 
-void finish_build(XpbdWorkspace& ws) {
+void finish_search(XpbdWorkspace& ws) {
+  ws.searched = true;
+  ++ws.searches;
+}
+
+void select_pairs(const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws) {
+  const double reach = rule.distance + rule.margin, reach2 = reach * reach;
+  const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
+  ws.pair_i.clear();
+  ws.pair_j.clear();
+  ws.pair_distance.clear();
+  std::fill(ws.has_neighbours.begin(), ws.has_neighbours.end(), 0);
+  // the search's own test, (x_i - x_j)^2 being (x_j - x_i)^2 to the bit
+  for (std::size_t k = 0; k < ws.candidate_i.size(); ++k) {
+    const int i = ws.candidate_i[k], j = ws.candidate_j[k];
+    const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+    if (!(dx * dx + dy * dy + dz * dz < reach2)) continue;
+    ws.pair_i.push_back(i);
+    ws.pair_j.push_back(j);
+    ws.pair_distance.push_back(ws.candidate_distance[k]);
+    ws.has_neighbours[i] = ws.has_neighbours[j] = 1;
+  }
+  ws.built_at = state.position;
   ws.built = true;
   ++ws.builds;
 }
 
 void build_neighbours(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
-                      XpbdWorkspace& ws) {
-  sort_into_cells(model, state, rule, ws, 1);
+                      XpbdWorkspace& ws, double slack) {
+  sort_into_cells(model, state, rule, slack, ws, 1);
   find_pairs(model, state, rule, ws, 0, 0, model.particle_count);
   gather_pairs(ws, 1);
   order_pairs(model, rule, ws, 0, model.particle_count);
-  finish_build(ws);
+  finish_search(ws);
+  select_pairs(state, rule, ws);
 }
 
 void project_contacts(const ClothModel& model, ClothState& state, const XpbdWorkspace& ws, double friction) {

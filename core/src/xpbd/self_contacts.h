@@ -13,30 +13,42 @@ namespace clothsim::xpbd {
 // closer since, as every mass moved at most margin / 2, or all their
 // displacements fit in a box of diagonal margin.
 bool neighbours_still_valid(const ClothState& state, const XpbdWorkspace& ws, const XpbdContactRule& rule);
+// The same for the candidates and their slack: whether a list made from
+// them at `state` is the list a search at `state` finds.
+// It needs the same cloth and rule as the search.
+bool candidates_still_valid(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
+                            const XpbdWorkspace& ws);
 
-// Rebuilds the list at the state's positions: pairs i < j within
-// rule.distance + rule.margin, except grid neighbours (a spring's length
-// apart at most, one row or column away), each with its contact distance,
-// min(rule.distance, the pair's rest distance), in (i, j) order. On one
-// thread; a team builds it in the steps below, in this order, with barriers
-// between them (xpbd_step.cpp).
+// Searches the grid for the candidates at the state's positions, reaching
+// `slack` farther, and makes the list from them. On one thread; a team
+// does it in the steps below, in this order, with barriers between them
+// (xpbd_step.cpp).
 void build_neighbours(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
-                      XpbdWorkspace& ws);
+                      XpbdWorkspace& ws, double slack = 0.0);
 
-// 1 (one thread): the masses sorted into cells of the hash grid, scratch sized for `threads`.
+// The search. Candidates are the pairs i < j within rule.distance +
+// rule.margin + slack, except grid neighbours (a spring's length apart at
+// most, one row or column away), each with its contact distance,
+// min(rule.distance, the pair's rest distance), in (i, j) order.
+// 1 (one thread): the masses sorted into cells of the grid, scratch sized for `threads`.
 void sort_into_cells(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
-                     XpbdWorkspace& ws, int threads);
+                     double slack, XpbdWorkspace& ws, int threads);
 // 2 (each thread its share of the masses): the pairs found from masses
-// [begin, end), each pair once, into the thread's own buffer; their built_at.
+// [begin, end), each pair once, into the thread's own buffer; their candidates_at.
 void find_pairs(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws,
                 int thread, int begin, int end);
-// 3 (one thread): every thread's pairs into the list, grouped by i; has_neighbours.
+// 3 (one thread): every thread's pairs into the candidates, grouped by i.
 void gather_pairs(XpbdWorkspace& ws, int threads);
-// 4 (each thread its share of the masses): the pairs of i in [begin, end)
-// ordered by j, with their contact distances.
+// 4 (each thread its share of the masses): the candidates of i in [begin,
+// end) ordered by j, with their contact distances.
 void order_pairs(const ClothModel& model, const XpbdContactRule& rule, XpbdWorkspace& ws, int begin, int end);
-// 5 (one thread): the list marked built.
-void finish_build(XpbdWorkspace& ws);
+// 5 (one thread): the candidates marked searched.
+void finish_search(XpbdWorkspace& ws);
+
+// The list at `state` (one thread): the candidates within distance + margin
+// now, in their order; has_neighbours; built_at. With valid candidates
+// (candidates_still_valid) it is the list a search at `state` finds.
+void select_pairs(const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws);
 
 // Every listed pair's contact in list order; state.last_position holds the
 // positions at the substep's start, for friction.

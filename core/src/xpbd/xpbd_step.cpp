@@ -31,19 +31,26 @@ struct XpbdContext {
   xpbd::ConstraintGains gains;
   xpbd::ConstraintGains limit_only;  // gain 0: only the 10% limit
   bool self_collision;
-  bool& rebuild;  // the self-contact stage's decision, shared by the team
+  bool& rebuild;  // the self-contact stage's decisions, shared by the team
+  bool& search;
 };
 
-// The neighbour list built at the state's positions by the whole team
-// (self_contacts.h's steps), the same list whatever the thread count.
-void build_neighbours(const XpbdContext& c, StageTeam& team) {
+// The neighbour list at the state's positions, made from the candidates
+// of the last search while they hold, else from a new one, reaching `slack`
+// farther, by the whole team (self_contacts.h's steps): the list a search
+// at this state finds, whatever the thread count.
+void make_neighbour_list(const XpbdContext& c, StageTeam& team, double slack) {
   XpbdWorkspace& xws = c.ws.xpbd;
-  team.serial([&] { contacts::sort_into_cells(c.model, c.state, c.rule, xws, team.size()); });
-  const Range mine = team.share(c.model.particle_count);
-  contacts::find_pairs(c.model, c.state, c.rule, xws, team.thread(), mine.begin, mine.end);
-  team.serial([&] { contacts::gather_pairs(xws, team.size()); });
-  contacts::order_pairs(c.model, c.rule, xws, mine.begin, mine.end);
-  team.serial([&] { contacts::finish_build(xws); });
+  team.serial([&] { c.search = !contacts::candidates_still_valid(c.model, c.state, c.rule, xws); });
+  if (c.search) {
+    team.serial([&] { contacts::sort_into_cells(c.model, c.state, c.rule, slack, xws, team.size()); });
+    const Range mine = team.share(c.model.particle_count);
+    contacts::find_pairs(c.model, c.state, c.rule, xws, team.thread(), mine.begin, mine.end);
+    team.serial([&] { contacts::gather_pairs(xws, team.size()); });
+    contacts::order_pairs(c.model, c.rule, xws, mine.begin, mine.end);
+    team.serial([&] { contacts::finish_search(xws); });
+  }
+  team.serial([&] { contacts::select_pairs(c.state, c.rule, xws); });
 }
 
 // Damped Verlet under gravity and wind alone over masses r, into
@@ -101,10 +108,11 @@ bool frame_start(const XpbdContext& c) {
 
 // gravity, wind and inertia: where each mass would go unconstrained; a
 // frame starts with the neighbour list of its first state, so a frame
-// depends on that state alone (the viewer's history restores no list)
+// depends on that state alone (the viewer's history restores no list); its
+// search reaches the slack farther, so that frames at rest reuse it
 void predict_stage(const XpbdContext& c, StageTeam& team) {
   if (c.self_collision && frame_start(c)) {
-    build_neighbours(c, team);
+    make_neighbour_list(c, team, c.rule.slack);
     team.end_stage(c.ws.profile.self_collision);
   }
   if (c.params.wind.enabled()) team.serial([&] { accumulate_wind_forces(c.model, c.params, c.state, c.ws); });
@@ -129,7 +137,7 @@ void springs_stage(const XpbdContext& c, StageTeam& team) {
 void self_contact_stage(const XpbdContext& c, StageTeam& team) {
   if (!c.self_collision) return;
   team.serial([&] { c.rebuild = !contacts::neighbours_still_valid(c.state, c.ws.xpbd, c.rule); });
-  if (c.rebuild) build_neighbours(c, team);
+  if (c.rebuild) make_neighbour_list(c, team, 0.0);
   team.end_stage(c.ws.profile.self_collision,
                  [&] { contacts::project_contacts(c.model, c.state, c.ws.xpbd, c.params.self_friction); });
 }
@@ -154,7 +162,7 @@ void limit_and_tear_stage(const XpbdContext& c, StageTeam& team) {
 void size_workspace(const ClothModel& model, int threads, XpbdWorkspace& ws) {
   const std::size_t scratch = static_cast<std::size_t>(xpbd::row_scratch_size(model)) * threads;
   if (ws.row_scratch.size() < scratch) ws.row_scratch.assign(scratch, 0.0);
-  if (ws.has_neighbours.size() != static_cast<std::size_t>(model.particle_count)) ws.built = false;
+  if (ws.has_neighbours.size() != static_cast<std::size_t>(model.particle_count)) ws.built = ws.searched = false;
   if (ws.tethered_pins != model.pinned) xpbd::make_tethers(model, ws);
 }
 
@@ -164,7 +172,7 @@ void xpbd_simulate_steps(const ClothModel& model, const Colliders& colliders, co
                          ClothState& state, StepWorkspace& ws, int steps, const StepOptions& options) {
   const int threads = step_team_size(model, options);
   size_workspace(model, threads, ws.xpbd);
-  bool rebuild = false;
+  bool rebuild = false, search = false;
   const XpbdContext c{model,
                       colliders,
                       params,
@@ -174,7 +182,8 @@ void xpbd_simulate_steps(const ClothModel& model, const Colliders& colliders, co
                       xpbd::constraint_gains(model, params),
                       {},
                       params.self_collision != SelfCollisionMode::off,
-                      rebuild};
+                      rebuild,
+                      search};
   StageTeam::run(threads, [&](StageTeam& team) {
     for (int s = 0; s < steps; ++s) {
       predict_stage(c, team);
