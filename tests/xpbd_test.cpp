@@ -191,7 +191,8 @@ TEST(XpbdNeighbours, ListsFromASearchWithSlackAreTheListsOfANewSearch) {
   XpbdContactRule wider = rule;
   wider.distance *= 1.5;
   EXPECT_FALSE(xpbd::candidates_still_valid(model, state, wider, reused));
-  state.set(7, state.get(7) + Vec3(0.75 * rule.slack, 0.0, 0.0));  // 7 and 9: 1.5 slack relative to each other
+  state.set(7,
+            state.get(7) + Vec3(0.75 * rule.slack, 0.0, 0.0));  // 7 and 9: 1.5 slack relative to each other
   state.set(9, state.get(9) - Vec3(0.75 * rule.slack, 0.0, 0.0));
   EXPECT_FALSE(xpbd::candidates_still_valid(model, state, rule, reused));
 }

@@ -130,7 +130,8 @@ bool moved_less_than(const ClothState& state, const Coords& at, double margin) {
 }
 
 XpbdWorkspace::SearchBasis search_basis(const ClothModel& model, const XpbdContactRule& rule) {
-  return {rule.distance, rule.margin, model.width, model.height, model.num_width_points, model.particle_count};
+  return {rule.distance,          rule.margin,         model.width, model.height,
+          model.num_width_points, model.particle_count};
 }
 
 }  // namespace

@@ -162,7 +162,8 @@ void limit_and_tear_stage(const XpbdContext& c, StageTeam& team) {
 void size_workspace(const ClothModel& model, int threads, XpbdWorkspace& ws) {
   const std::size_t scratch = static_cast<std::size_t>(xpbd::row_scratch_size(model)) * threads;
   if (ws.row_scratch.size() < scratch) ws.row_scratch.assign(scratch, 0.0);
-  if (ws.has_neighbours.size() != static_cast<std::size_t>(model.particle_count)) ws.built = ws.searched = false;
+  if (ws.has_neighbours.size() != static_cast<std::size_t>(model.particle_count))
+    ws.built = ws.searched = false;
   if (ws.tethered_pins != model.pinned) xpbd::make_tethers(model, ws);
 }
 
