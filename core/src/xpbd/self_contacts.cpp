@@ -155,6 +155,8 @@ void sort_into_cells(const ClothModel& model, const ClothState& state, const Xpb
   const std::uint32_t cells = ws.grid_cells[0] * ws.grid_cells[1] * ws.grid_cells[2];
   ws.cell_start.assign(cells + 1, 0);
   ws.cell_entries.resize(n);
+  ws.entry_column.resize(n);
+  ws.entry_row.resize(n);
   ws.mass_cell.resize(n);
   ws.mass_entry.resize(n);
   ws.has_neighbours.resize(n);
@@ -175,6 +177,8 @@ void sort_into_cells(const ClothModel& model, const ClothState& state, const Xpb
   for (int i = n - 1; i >= 0; --i) {
     const std::uint32_t slot = --ws.cell_start[ws.mass_cell[i]];
     ws.cell_entries[slot] = i;
+    ws.entry_column[slot] = i % model.num_width_points;
+    ws.entry_row[slot] = i / model.num_width_points;
     ws.mass_entry[i] = slot;
     ws.entry_position[0][slot] = x[i];
     ws.entry_position[1][slot] = y[i];
@@ -201,8 +205,8 @@ void find_pairs(const ClothModel& model, const ClothState& state, const XpbdCont
       for (std::uint32_t e = first; e < last; ++e) {
         const double dx = xi - ex[e], dy = yi - ey[e], dz = zi - ez[e];
         if (!(dx * dx + dy * dy + dz * dz < reach2)) continue;
+        if (std::abs(column - ws.entry_column[e]) <= 1 && std::abs(row - ws.entry_row[e]) <= 1) continue;
         const int j = static_cast<int>(ws.cell_entries[e]);
-        if (std::abs(column - j % width) <= 1 && std::abs(row - j / width) <= 1) continue;
         const int lo = std::min(i, j), hi = std::max(i, j);
         out.push_back(static_cast<std::uint64_t>(lo) << 32 | static_cast<std::uint32_t>(hi));
       }
@@ -255,8 +259,10 @@ void order_pairs(const ClothModel& model, const XpbdContactRule& rule, XpbdWorks
     std::sort(ws.candidate_j.begin() + static_cast<std::ptrdiff_t>(first),
               ws.candidate_j.begin() + static_cast<std::ptrdiff_t>(last));
     for (std::size_t k = first; k < last; ++k) {
-      const double rest = (model.rest_position[i] - model.rest_position[ws.candidate_j[k]]).norm();
-      ws.candidate_distance[k] = std::min(rule.distance, rest);
+      // the square root only where it can be below the distance (most pairs are farther apart at rest)
+      const Vec3 apart = model.rest_position[i] - model.rest_position[ws.candidate_j[k]];
+      const bool far = apart.squaredNorm() > (1.0 + 1e-9) * (rule.distance * rule.distance);
+      ws.candidate_distance[k] = far ? rule.distance : std::min(rule.distance, apart.norm());
     }
   }
 }
@@ -301,8 +307,13 @@ void build_neighbours(const ClothModel& model, const ClothState& state, const Xp
 void project_contacts(const ClothModel& model, ClothState& state, const XpbdWorkspace& ws, double friction) {
   const double* w = model.free_weight.data();
   const std::size_t pairs = ws.pair_i.size();
+  const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
   for (std::size_t k = 0; k < pairs; ++k) {
     const int i = ws.pair_i[k], j = ws.pair_j[k];
+    // most listed pairs are apart: a test a hair wider than xpbd_contact's
+    // own, whatever order its sum takes, skips them
+    const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j], reach = ws.pair_distance[k];
+    if (dx * dx + dy * dy + dz * dz > (1.0 + 1e-9) * (reach * reach)) continue;
     Vec3 pi = state.get(i), pj = state.get(j);
     if (xpbd_contact(pi, pj, state.get_last(i), state.get_last(j), w[i], w[j], ws.pair_distance[k],
                      friction)) {
