@@ -10,7 +10,7 @@ bool carries_row_springs(const ClothModel& model) {
 
 namespace {
 
-// Family f's springs at slots s .. s + 7: the forces on their ends a.
+// Family f's springs at slots s .. s + lane_count - 1: the forces on their ends a.
 [[gnu::always_inline]] inline Force3T<Lanes> springs_at(const FusedInputs& in, int f, std::ptrdiff_t s) {
   const std::ptrdiff_t off = in.offset[f];
   Lanes ax, ay, az, bx, by, bz, rest;
@@ -18,10 +18,10 @@ namespace {
   load_lanes(ax, in.x + s), load_lanes(ay, in.y + s), load_lanes(az, in.z + s);
   load_lanes(bx, in.x + s - off), load_lanes(by, in.y + s - off), load_lanes(bz, in.z + s - off);
   load_lanes(rest, in.rest[f] + s), load_lanes(alive, in.alive[f] + s);
-  return hooke<Lanes>(bx - ax, by - ay, bz - az, rest, __builtin_convertvector(alive, Lanes), in.ks);
+  return hooke<Lanes>(bx - ax, by - ay, bz - az, rest, widened(alive), in.ks);
 }
 
-// Slots shift .. shift + 7 of the two consecutive vectors now and next.
+// Slots shift .. shift + lane_count - 1 of the two consecutive vectors now and next.
 [[gnu::always_inline]] inline Force3T<Lanes> joined(const Force3T<Lanes>& now, const Force3T<Lanes>& next, int shift) {
   return {joined_lanes(now.x, next.x, shift), joined_lanes(now.y, next.y, shift), joined_lanes(now.z, next.z, shift)};
 }
@@ -42,12 +42,15 @@ template <bool with_wind>
     auto add = [&](const Force3T<Lanes>& as_a, const Force3T<Lanes>& as_b) {
       fx = (fx + as_a.x) - as_b.x, fy = (fy + as_a.y) - as_b.y, fz = (fz + as_a.z) - as_b.z;
     };
-    const Force3T<Lanes> row1_ahead = springs_at(in, 0, p + lane_count), row2_ahead = springs_at(in, 4, p + lane_count);
+    // (each block ahead computed where it is first used: fewer vectors live at once)
+    const Force3T<Lanes> row1_ahead = springs_at(in, 0, p + lane_count);
     add(row1, joined(row1, row1_ahead, 1));
+    row1 = row1_ahead;
     for (int f = 1; f < 4; ++f) add(springs_at(in, f, p), springs_at(in, f, p + in.offset[f]));
+    const Force3T<Lanes> row2_ahead = springs_at(in, 4, p + lane_count);
     add(row2, joined(row2, row2_ahead, 2));
+    row2 = row2_ahead;
     add(springs_at(in, 5, p), springs_at(in, 5, p + in.offset[5]));
-    row1 = row1_ahead, row2 = row2_ahead;
     Lanes x, y, z, before_x, before_y, before_z, w;
     load_lanes(x, in.x + p), load_lanes(y, in.y + p), load_lanes(z, in.z + p);
     load_lanes(before_x, in.next_x + p), load_lanes(before_y, in.next_y + p), load_lanes(before_z, in.next_z + p);

@@ -26,10 +26,10 @@ struct FusedInputs {
 // 1 and 2) where the model puts them, 0 and 4.
 bool carries_row_springs(const ClothModel& model);
 
-// Masses [begin, end), a multiple of 8 of them, with begin >= the largest
-// offset and end + 8 <= n - the largest offset: the springs along a row are
-// computed once (each vector of them serves its 8 masses as end a, and, shifted
-// by the offset, the 8 before as end b), the others at both ends. Sums in
+// Masses [begin, end), a multiple of lane_count (lanes.h) of them, with begin
+// >= the largest offset and end + lane_count <= n - the largest offset: the
+// springs along a row are computed once (each vector of them serves its masses
+// as end a, and, shifted by the offset, the masses before as end b), the others at both ends. Sums in
 // verlet()'s order with the formulas of step_formulas.h: the same bits as
 // forces_verlet_twice().
 void forces_verlet_carried(const FusedInputs& in, int begin, int end);

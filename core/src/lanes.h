@@ -1,10 +1,14 @@
 #pragma once
-// Eight doubles (or 64-bit integers) in one vector register, through GCC's
-// and clang's vector extensions: the step's hand-vectorised kernels use them
-// where the auto-vectoriser gives up (short buckets, values carried between
-// iterations). One AVX-512 register on the avx512 target, two AVX ones on
-// avx2, four SSE ones on sse4 and sse2 (simd_target.h); each function below
-// has the same lanes' results on every target.
+// A vector of doubles (or 64-bit integers), through GCC's and clang's vector
+// extensions: the step's hand-vectorised kernels use them where the
+// auto-vectoriser gives up (short buckets, values carried between
+// iterations). Eight lanes, one AVX-512 register, on the avx512 target; four,
+// one AVX register, on avx2 (eight would be two, and the kernels' live
+// vectors would outgrow AVX2's 16 registers); eight, four SSE registers, on
+// sse4 and sse2 and the generic targets (simd_target.h). The kernels are
+// written over lane_count: each lane is one mass, spring or pair, summed in
+// the same order at any width, and each function below has the same lanes'
+// results on every target.
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -14,10 +18,17 @@
 
 CLOTHSIM_SIMD_BEGIN
 
-using Lanes = double __attribute__((vector_size(8 * sizeof(double))));
-using LaneBits = std::int64_t __attribute__((vector_size(8 * sizeof(double))));
-using FloatLanes = float __attribute__((vector_size(8 * sizeof(float))));
+#if defined(CLOTHSIM_SIMD_AVX2) && !defined(CLOTHSIM_SIMD_AVX512)
+#define CLOTHSIM_LANES_ONE_AVX_REGISTER 1
+constexpr int lane_count = 4;
+#else
 constexpr int lane_count = 8;
+#endif
+using Lanes = double __attribute__((vector_size(lane_count * sizeof(double))));
+using LaneBits = std::int64_t __attribute__((vector_size(lane_count * sizeof(double))));
+using FloatLanes = float __attribute__((vector_size(lane_count * sizeof(float))));
+// The mask with a bit for every lane.
+constexpr unsigned all_lanes = (1u << lane_count) - 1;
 
 // Unaligned loads and stores of a whole vector (memcpy: no aliasing rules broken).
 template <class Vector, class T>
@@ -30,26 +41,21 @@ inline void store_lanes(T* p, const Vector& v) {
   std::memcpy(p, &v, sizeof v);
 }
 
-#if defined(CLOTHSIM_SIMD_AVX2) && !defined(CLOTHSIM_SIMD_AVX512)
-// The halves of a vector as AVX registers, and the mask bits of a half as
-// lanes of all ones (the form the AVX2 masked and blend instructions take).
-inline __m256d lower_half(const Lanes& v) { return reinterpret_cast<const __m256d*>(&v)[0]; }
-inline __m256d upper_half(const Lanes& v) { return reinterpret_cast<const __m256d*>(&v)[1]; }
-inline Lanes from_halves(__m256d lo, __m256d hi) {
-  Lanes r;
-  reinterpret_cast<__m256d*>(&r)[0] = lo, reinterpret_cast<__m256d*>(&r)[1] = hi;
-  return r;
-}
-inline __m256i half_mask(unsigned bits) {
+#if defined(CLOTHSIM_LANES_ONE_AVX_REGISTER)
+// A vector as its AVX register and back, and mask bits as lanes of all ones
+// (the form the AVX2 masked and blend instructions take).
+inline __m256d as_register(const Lanes& v) { return reinterpret_cast<const __m256d&>(v); }
+inline Lanes from_register(__m256d r) { return reinterpret_cast<const Lanes&>(r); }
+inline __m256i bits_as_lanes(unsigned bits) {
   const __m256i each = _mm256_set_epi64x(8, 4, 2, 1);
   return _mm256_cmpeq_epi64(_mm256_and_si256(_mm256_set1_epi64x(bits), each), each);
 }
 #endif
 
-// Below AVX-512, GCC lowers an 8-lane comparison lane by lane through scalar
-// registers; the comparisons are written per register instead: two AVX ones
+// Below AVX-512, GCC lowers a vector comparison lane by lane through scalar
+// registers; the comparisons are written per register instead: one AVX one
 // or four SSE2 ones, with the same ordered / unordered semantics.
-#if defined(CLOTHSIM_SIMD_AVX2) && !defined(CLOTHSIM_SIMD_AVX512)
+#if defined(CLOTHSIM_LANES_ONE_AVX_REGISTER)
 #define CLOTHSIM_LANES_BY_REGISTER 1
 using Register = __m256d;
 constexpr int register_lanes = 4;
@@ -99,11 +105,11 @@ inline Lanes masked_load(const double* p, unsigned mask) {
 #if defined(CLOTHSIM_SIMD_AVX512)
   const __m512d r = _mm512_maskz_loadu_pd(static_cast<__mmask8>(mask), p);
   return reinterpret_cast<const Lanes&>(r);
-#elif defined(CLOTHSIM_SIMD_AVX2)
-  return from_halves(_mm256_maskload_pd(p, half_mask(mask)), _mm256_maskload_pd(p + 4, half_mask(mask >> 4)));
+#elif defined(CLOTHSIM_LANES_ONE_AVX_REGISTER)
+  return from_register(_mm256_maskload_pd(p, bits_as_lanes(mask)));
 #else
   Lanes r = {};
-  for (unsigned m = mask & 0xffu; m != 0; m &= m - 1) r[std::countr_zero(m)] = p[std::countr_zero(m)];
+  for (unsigned m = mask & all_lanes; m != 0; m &= m - 1) r[std::countr_zero(m)] = p[std::countr_zero(m)];
   return r;
 #endif
 }
@@ -111,16 +117,15 @@ inline Lanes masked_load(const double* p, unsigned mask) {
 inline void masked_store(double* p, unsigned mask, const Lanes& v) {
 #if defined(CLOTHSIM_SIMD_AVX512)
   _mm512_mask_storeu_pd(p, static_cast<__mmask8>(mask), reinterpret_cast<const __m512d&>(v));
-#elif defined(CLOTHSIM_SIMD_AVX2)
-  _mm256_maskstore_pd(p, half_mask(mask), lower_half(v));
-  _mm256_maskstore_pd(p + 4, half_mask(mask >> 4), upper_half(v));
+#elif defined(CLOTHSIM_LANES_ONE_AVX_REGISTER)
+  _mm256_maskstore_pd(p, bits_as_lanes(mask), as_register(v));
 #else
-  for (unsigned m = mask & 0xffu; m != 0; m &= m - 1) p[std::countr_zero(m)] = v[std::countr_zero(m)];
+  for (unsigned m = mask & all_lanes; m != 0; m &= m - 1) p[std::countr_zero(m)] = v[std::countr_zero(m)];
 #endif
 }
 
 // s plus the lanes of v whose bit is set in `mask`, added left to right:
-// where the other lanes hold -0.0 this is s + v[0] + ... + v[7], a scalar
+// where the other lanes hold -0.0 this is s + v[0] + v[1] + ..., a scalar
 // loop's rounding, to the bit (x + -0.0 is x, +0.0 and -0.0 included), with
 // as many additions as lanes set. A vector of contacts mostly has one or two (200x200 fold: 91%).
 inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
@@ -133,7 +138,7 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
   for (int l = 2, n = std::popcount(mask); l < n; ++l) s += p[l];
   return s;
 #else
-  for (unsigned m = mask & 0xffu; m != 0; m &= m - 1) s += v[std::countr_zero(m)];
+  for (unsigned m = mask & all_lanes; m != 0; m &= m - 1) s += v[std::countr_zero(m)];
   return s;
 #endif
 }
@@ -144,9 +149,8 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
 [[gnu::always_inline]] inline unsigned lane_mask(const LaneBits& v) {
 #if defined(CLOTHSIM_SIMD_AVX512)
   return _mm512_movepi64_mask(reinterpret_cast<__m512i>(v));
-#elif defined(CLOTHSIM_SIMD_AVX2)
-  const __m256d* half = reinterpret_cast<const __m256d*>(&v);
-  return static_cast<unsigned>(_mm256_movemask_pd(half[0]) | _mm256_movemask_pd(half[1]) << 4);
+#elif defined(CLOTHSIM_LANES_ONE_AVX_REGISTER)
+  return static_cast<unsigned>(_mm256_movemask_pd(reinterpret_cast<const __m256d&>(v)));
 #elif defined(__SSE2__)
   const __m128d* q = reinterpret_cast<const __m128d*>(&v);
   return static_cast<unsigned>(_mm_movemask_pd(q[0]) | _mm_movemask_pd(q[1]) << 2 |
@@ -209,8 +213,8 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
 #endif
 }
 
-// The lanes below `count` (0 <= count; all eight from 8 on).
-inline unsigned lanes_before(int count) { return count >= lane_count ? 0xffu : (1u << count) - 1; }
+// The lanes below `count` (0 <= count; all of them from lane_count on).
+inline unsigned lanes_before(int count) { return count >= lane_count ? all_lanes : (1u << count) - 1; }
 
 // a[l] where bit l of `mask` is set, b[l] elsewhere.
 [[gnu::always_inline]] inline Lanes lanes_where(unsigned mask, const Lanes& a, const Lanes& b) {
@@ -218,10 +222,8 @@ inline unsigned lanes_before(int count) { return count >= lane_count ? 0xffu : (
   const __m512d r = _mm512_mask_blend_pd(static_cast<__mmask8>(mask), reinterpret_cast<const __m512d&>(b),
                                          reinterpret_cast<const __m512d&>(a));
   return reinterpret_cast<const Lanes&>(r);
-#elif defined(CLOTHSIM_SIMD_AVX2)
-  return from_halves(
-      _mm256_blendv_pd(lower_half(b), lower_half(a), _mm256_castsi256_pd(half_mask(mask))),
-      _mm256_blendv_pd(upper_half(b), upper_half(a), _mm256_castsi256_pd(half_mask(mask >> 4))));
+#elif defined(CLOTHSIM_LANES_ONE_AVX_REGISTER)
+  return from_register(_mm256_blendv_pd(as_register(b), as_register(a), _mm256_castsi256_pd(bits_as_lanes(mask))));
 #elif defined(__SSE2__)
   Lanes r;
   __m128d* out = reinterpret_cast<__m128d*>(&r);
@@ -255,6 +257,16 @@ inline double where_positive(double cond, double v) { return cond > 0.0 ? v : 0.
 #endif
 }
 
+// Each float as a double (exact).
+[[gnu::always_inline]] inline Lanes widened(const FloatLanes& v) {
+#if defined(CLOTHSIM_LANES_ONE_AVX_REGISTER)
+  // one instruction (GCC 12 converted the vector a half at a time, through memory)
+  return from_register(_mm256_cvtps_pd(reinterpret_cast<const __m128&>(v)));
+#else
+  return __builtin_convertvector(v, Lanes);
+#endif
+}
+
 inline double square_root(double v) { return std::sqrt(v); }
 
 // Lane by lane, correctly rounded as std::sqrt.
@@ -263,8 +275,8 @@ inline Lanes square_root(const Lanes& v) {
   // (the maskz form: GCC 12 warns of _mm512_sqrt_pd's undefined pass-through)
   const __m512d r = _mm512_maskz_sqrt_pd(0xff, reinterpret_cast<const __m512d&>(v));
   return reinterpret_cast<const Lanes&>(r);
-#elif defined(CLOTHSIM_SIMD_AVX2)
-  return from_halves(_mm256_sqrt_pd(lower_half(v)), _mm256_sqrt_pd(upper_half(v)));
+#elif defined(CLOTHSIM_LANES_ONE_AVX_REGISTER)
+  return from_register(_mm256_sqrt_pd(as_register(v)));
 #elif defined(__SSE2__)
   Lanes r;
   const __m128d* q = reinterpret_cast<const __m128d*>(&v);
@@ -288,8 +300,9 @@ inline Lanes square_root(const Lanes& v) {
 #endif
 }
 
-// Lanes first .. 7 of a, then lanes 0 .. first - 1 of b (0 <= first < 8):
-// eight consecutive values of two consecutive vectors.
+// Lanes first .. lane_count - 1 of a, then lanes 0 .. first - 1 of b
+// (0 <= first < lane_count): lane_count consecutive values of two
+// consecutive vectors.
 inline Lanes joined_lanes(const Lanes& a, const Lanes& b, int first) {
 #if defined(CLOTHSIM_SIMD_AVX512)
   const __m512i index = _mm512_add_epi64(_mm512_set_epi64(7, 6, 5, 4, 3, 2, 1, 0), _mm512_set1_epi64(first));
@@ -297,7 +310,11 @@ inline Lanes joined_lanes(const Lanes& a, const Lanes& b, int first) {
   return reinterpret_cast<const Lanes&>(r);
 #elif defined(__GNUC__) && !defined(__clang__)
   // (first is a constant where the kernels call this: GCC then picks the shuffles)
+#if defined(CLOTHSIM_LANES_ONE_AVX_REGISTER)
+  return __builtin_shuffle(a, b, LaneBits{0, 1, 2, 3} + first);
+#else
   return __builtin_shuffle(a, b, LaneBits{0, 1, 2, 3, 4, 5, 6, 7} + first);
+#endif
 #else
 #if defined(__wasm_simd128__)
   // the browser build: shuffles for the row families' shifts, not a lane-by-lane select

@@ -12,7 +12,7 @@ CLOTHSIM_SIMD_BEGIN
 namespace {
 
 // The push on i from j, in contact, is (pi - pj) times this: what brings
-// them min_dist apart. One formula for a double and for 8 lanes, so both round alike.
+// them min_dist apart. One formula for a double and for Lanes, so both round alike.
 template <class T>
 T contact_push_scale(const T& dist2, double min_dist) {
   const T dist = square_root(dist2);
@@ -27,7 +27,7 @@ inline double push_scale(double dist2, double min_dist) {
 
 // Buckets hold 2 to a few hundred masses, too few per loop for the
 // auto-vectoriser, which leaves such loops scalar: the kernel is written in Lanes.
-static_assert(lane_count == SpatialHash::sorted_padding);
+static_assert(lane_count <= SpatialHash::sorted_padding);
 
 // The hash's arrays in bucket order (positions at build time, keys), so a
 // bucket's masses are contiguous.
@@ -42,7 +42,7 @@ struct Sums {
   double *x, *y, *z, *count;
 };
 
-// Up to 8 consecutive masses of a bucket, loaded once (the hash pads its
+// Up to lane_count consecutive masses of a bucket, loaded once (the hash pads its
 // arrays, so a block may run past the last mass: `lanes` has a bit for each
 // mass in the bucket).
 struct Block {
@@ -128,8 +128,8 @@ struct Pushes {
 // Whether any pair of the bucket [first, last) is near (near_any()); false
 // means no contact. Each mass with the vectors of masses after it, all ORed,
 // no branch. Most small buckets touch nobody, and this says so at less than
-// push_bucket's cost per test (a bucket of 9, the usual 3 x 3 masses of a
-// box, takes 8 tests, not 15).
+// push_bucket's cost per test (with 8 lanes a bucket of 9, the usual 3 x 3
+// masses of a box, takes 8 tests, not 15).
 bool any_near(const Sorted& s, int first, int last, double min_dist2) {
   bool any = false;
   for (int e = first; e < last; ++e)
@@ -198,7 +198,7 @@ bool push_bucket(const Sorted& s, int first, int last, double min_dist, const Su
       masked_store(sums.x + begin, lanes, gx), masked_store(sums.y + begin, lanes, gy);
       masked_store(sums.z + begin, lanes, gz), masked_store(sums.count + begin, lanes, gc);
     }
-    // the block's masses with the later ones in it (at most 7 vectors): through memory
+    // the block's masses with the later ones in it (at most lane_count - 1 vectors): through memory
     unsigned marked = 0;
     for (int e = begin; e < std::min(begin + lane_count, last) - 1; ++e)
       marked |= unsigned{near_any(s, e, b, lanes_after(e, b), min_dist2)} << (e - begin);
@@ -217,7 +217,7 @@ bool push_bucket(const Sorted& s, int first, int last, double min_dist, const Su
 }
 
 // The masses of bucket [first, last) that were pushed, each moved by the
-// average of its pushes / steps: the divisions 8 lanes at a time (rounded as
+// average of its pushes / steps: the divisions a vector at a time (rounded as
 // one by one). s.x[e] is the mass's position now (sorted this step, one
 // bucket per mass, nothing moved it since), so the new position is written
 // without reading `position` back, a cache miss per coordinate on a large cloth.

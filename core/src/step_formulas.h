@@ -1,6 +1,6 @@
 #pragma once
 // The step's per-spring and per-mass formulas, written once for a double and
-// for eight of them (Lanes): every kernel, scalar or vectorised, rounds the
+// for a vector of them (Lanes): every kernel, scalar or vectorised, rounds the
 // same way, so the fast paths match the reference bit for bit.
 #include <cstddef>
 
