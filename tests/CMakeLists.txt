@@ -49,6 +49,8 @@ endforeach()
 # the xpbd test reaches the solver's internal sweeps (core/src/xpbd), the
 # baseline SIMD target's copy (core/src/simd_target.h)
 target_include_directories(xpbd_test PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
+# the spatial hash test calls the key kernel (core/src/hash_keys.h) under every SIMD target
+target_include_directories(spatial_hash_test PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
 string(TOUPPER ${CLOTHSIM_SIMD_BASELINE_TARGET} baseline_macro)
 target_compile_definitions(xpbd_test PRIVATE CLOTHSIM_SIMD_TARGET_${baseline_macro})
 # The determinism test once per SIMD target listed (run with CLOTHSIM_SIMD=NAME;

@@ -6,6 +6,11 @@
 #include <cmath>
 #include <random>
 #include <set>
+#include <string>
+#include <vector>
+
+#include "clothsim/simd.h"
+#include "hash_keys.h"
 
 namespace clothsim {
 namespace {
@@ -40,6 +45,46 @@ TEST(CellKey, FarAndNonFiniteCoordinatesDoNotOverflow) {
   EXPECT_EQ(cell_key({1e300, 0, 0}, box), cell_key({1e299, 0, 0}, box));
   EXPECT_NE(cell_key({1e300, 0, 0}, box), cell_key({-1e300, 0, 0}, box));
   (void)cell_key({std::nan(""), 0, 0}, box);
+}
+
+// The key kernel has its own vector code per SIMD target (AVX2 converts
+// through 32 bits); each must give cell_key()'s keys, bucket()'s buckets and
+// the exact count of changed keys, over an odd range with a vector's tail,
+// for negative, boundary, far, infinite and NaN coordinates.
+TEST(KeysAndBuckets, EveryTargetGivesTheFormulasKeysAndCountsTheChanged) {
+  const double inf = INFINITY, nan = std::nan("");
+  const std::vector<double> coords = {0.01, -0.01, -0.0,   0.06,  -0.06,   1e300,     -1e300, inf,
+                                      -inf, nan,   0.0599, 7e4,   -7e4,    62914.44,  -62914.5, 0.5};
+  const int n = static_cast<int>(coords.size());
+  // three different coordinates per mass, so the axes' bits are checked apart
+  std::vector<double> x(n), y(n), z(n);
+  for (int i = 0; i < n; ++i) x[i] = coords[i], y[i] = coords[(i + 5) % n], z[i] = coords[(i + 11) % n];
+  const std::uint32_t mask = 0xff;
+  std::vector<CellKey> expected(n);
+  for (int i = 0; i < n; ++i) expected[i] = cell_key(x[i], y[i], z[i], box);
+  const int begin = 1, end = n - 2;  // 13 masses: past whole vectors of 4 and 8, from an odd start
+  for (const std::string& target : supported_simd_targets()) {
+    SCOPED_TRACE(target);
+    use_simd_target(target);
+    std::vector<CellKey> key = expected;
+    key[0] = key[n - 1] = 7;  // outside the range: left alone
+    key[3] = key[begin] = key[end - 1] = 0;  // three stale keys in the range
+    std::vector<std::uint32_t> bucket(n, 0xdeadbeef);
+    const int changed = keys_and_buckets(x.data(), y.data(), z.data(), box.x(), box.y(), box.z(), mask, key.data(),
+                                         bucket.data(), begin, end);
+    EXPECT_EQ(changed, 3);
+    EXPECT_EQ(key[0], 7u);
+    EXPECT_EQ(key[n - 1], 7u);
+    EXPECT_EQ(bucket[0], 0xdeadbeefu);
+    for (int i = begin; i < end; ++i) {
+      EXPECT_EQ(key[i], expected[i]) << "mass " << i;
+      EXPECT_EQ(bucket[i], hash_keys::bucket_of(expected[i], mask)) << "mass " << i;
+    }
+    EXPECT_EQ(keys_and_buckets(x.data(), y.data(), z.data(), box.x(), box.y(), box.z(), mask, key.data(),
+                               bucket.data(), begin, end),
+              0);
+  }
+  use_simd_target(supported_simd_targets().front());
 }
 
 TEST(SpatialHash, NeighboursAreExactlyTheMassesInTheSameBox) {
