@@ -53,8 +53,8 @@ TEST(CellKey, FarAndNonFiniteCoordinatesDoNotOverflow) {
 // for negative, boundary, far, infinite and NaN coordinates.
 TEST(KeysAndBuckets, EveryTargetGivesTheFormulasKeysAndCountsTheChanged) {
   const double inf = INFINITY, nan = std::nan("");
-  const std::vector<double> coords = {0.01, -0.01, -0.0,   0.06,  -0.06,   1e300,     -1e300, inf,
-                                      -inf, nan,   0.0599, 7e4,   -7e4,    62914.44,  -62914.5, 0.5};
+  const std::vector<double> coords = {0.01, -0.01, -0.0,   0.06, -0.06, 1e300,    -1e300,   inf,
+                                      -inf, nan,   0.0599, 7e4,  -7e4,  62914.44, -62914.5, 0.5};
   const int n = static_cast<int>(coords.size());
   // three different coordinates per mass, so the axes' bits are checked apart
   std::vector<double> x(n), y(n), z(n);
@@ -67,11 +67,11 @@ TEST(KeysAndBuckets, EveryTargetGivesTheFormulasKeysAndCountsTheChanged) {
     SCOPED_TRACE(target);
     use_simd_target(target);
     std::vector<CellKey> key = expected;
-    key[0] = key[n - 1] = 7;  // outside the range: left alone
+    key[0] = key[n - 1] = 7;                 // outside the range: left alone
     key[3] = key[begin] = key[end - 1] = 0;  // three stale keys in the range
     std::vector<std::uint32_t> bucket(n, 0xdeadbeef);
-    const int changed = keys_and_buckets(x.data(), y.data(), z.data(), box.x(), box.y(), box.z(), mask, key.data(),
-                                         bucket.data(), begin, end);
+    const int changed = keys_and_buckets(x.data(), y.data(), z.data(), box.x(), box.y(), box.z(), mask,
+                                         key.data(), bucket.data(), begin, end);
     EXPECT_EQ(changed, 3);
     EXPECT_EQ(key[0], 7u);
     EXPECT_EQ(key[n - 1], 7u);

@@ -18,14 +18,16 @@ namespace {
 inline __m256i axis_bits4(__m256d coord, double box) {
   __m256d cell = _mm256_floor_pd(_mm256_div_pd(coord, _mm256_set1_pd(box)));
   cell = _mm256_and_pd(cell, _mm256_cmp_pd(cell, cell, _CMP_ORD_Q));  // NaN: box 0
-  cell = _mm256_min_pd(_mm256_max_pd(cell, _mm256_set1_pd(-double(axis_limit))), _mm256_set1_pd(double(axis_limit)));
-  return _mm256_add_epi64(_mm256_cvtepi32_epi64(_mm256_cvtpd_epi32(cell)), _mm256_set1_epi64x(axis_limit + 1));
+  cell = _mm256_min_pd(_mm256_max_pd(cell, _mm256_set1_pd(-double(axis_limit))),
+                       _mm256_set1_pd(double(axis_limit)));
+  return _mm256_add_epi64(_mm256_cvtepi32_epi64(_mm256_cvtpd_epi32(cell)),
+                          _mm256_set1_epi64x(axis_limit + 1));
 }
 
 // Masses [begin, end) four at a time (the rest left to the caller): their
 // keys into key[]; returns how many changed.
-int keys_by_four(const double* x, const double* y, const double* z, double bx, double by, double bz, CellKey* key,
-                 int begin, int end) {
+int keys_by_four(const double* x, const double* y, const double* z, double bx, double by, double bz,
+                 CellKey* key, int begin, int end) {
   int changed = 0;
   for (int i = begin; i + 4 <= end; i += 4) {
     const __m256i k = _mm256_or_si256(

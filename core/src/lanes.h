@@ -223,7 +223,8 @@ inline unsigned lanes_before(int count) { return count >= lane_count ? all_lanes
                                          reinterpret_cast<const __m512d&>(a));
   return reinterpret_cast<const Lanes&>(r);
 #elif defined(CLOTHSIM_LANES_ONE_AVX_REGISTER)
-  return from_register(_mm256_blendv_pd(as_register(b), as_register(a), _mm256_castsi256_pd(bits_as_lanes(mask))));
+  return from_register(
+      _mm256_blendv_pd(as_register(b), as_register(a), _mm256_castsi256_pd(bits_as_lanes(mask))));
 #elif defined(__SSE2__)
   Lanes r;
   __m128d* out = reinterpret_cast<__m128d*>(&r);

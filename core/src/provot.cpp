@@ -40,8 +40,7 @@ std::uint64_t may_be_over(const Positions& p, std::ptrdiff_t off, const float* l
     FloatLanes limit;
     load_lanes(limit, limit_squared + a);
     const Lanes dx = xb - xa, dy = yb - ya, dz = zb - za;
-    const unsigned over =
-        lanes_less(widened(limit), dx * dx + dy * dy + dz * dz, all_lanes);
+    const unsigned over = lanes_less(widened(limit), dx * dx + dy * dy + dz * dz, all_lanes);
     bits |= static_cast<std::uint64_t>(over) << (a - begin);
   }
   for (; a < end; ++a) {
