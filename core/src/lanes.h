@@ -2,10 +2,10 @@
 // A vector of doubles (or 64-bit integers), through GCC's and clang's vector
 // extensions: the step's hand-vectorised kernels use them where the
 // auto-vectoriser gives up (short buckets, values carried between
-// iterations). Eight lanes, one AVX-512 register, on the avx512 target; four,
-// one AVX register, on avx2 (eight would be two, and the kernels' live
-// vectors would outgrow AVX2's 16 registers); eight, four SSE registers, on
-// sse4 and sse2 and the generic targets (simd_target.h). The kernels are
+// iterations). Eight lanes, one AVX-512 register, on the avx512 target; four
+// below it, one AVX register on avx2 and two SSE ones on sse4 and sse2 (with
+// eight the fused force kernel's live vectors outgrow the 16 registers and
+// spill); eight on the generic targets (simd_target.h). The kernels are
 // written over lane_count: each lane is one mass, spring or pair, summed in
 // the same order at any width, and each function below has the same lanes'
 // results on every target.
@@ -20,10 +20,13 @@ CLOTHSIM_SIMD_BEGIN
 
 #if defined(CLOTHSIM_SIMD_AVX2) && !defined(CLOTHSIM_SIMD_AVX512)
 #define CLOTHSIM_LANES_ONE_AVX_REGISTER 1
-constexpr int lane_count = 4;
+#define CLOTHSIM_LANE_COUNT 4
+#elif defined(__SSE2__) && !defined(CLOTHSIM_SIMD_AVX2)
+#define CLOTHSIM_LANE_COUNT 4
 #else
-constexpr int lane_count = 8;
+#define CLOTHSIM_LANE_COUNT 8
 #endif
+constexpr int lane_count = CLOTHSIM_LANE_COUNT;
 using Lanes = double __attribute__((vector_size(lane_count * sizeof(double))));
 using LaneBits = std::int64_t __attribute__((vector_size(lane_count * sizeof(double))));
 using FloatLanes = float __attribute__((vector_size(lane_count * sizeof(float))));
@@ -54,7 +57,7 @@ inline __m256i bits_as_lanes(unsigned bits) {
 
 // Below AVX-512, GCC lowers a vector comparison lane by lane through scalar
 // registers; the comparisons are written per register instead: one AVX one
-// or four SSE2 ones, with the same ordered / unordered semantics.
+// or two SSE2 ones, with the same ordered / unordered semantics.
 #if defined(CLOTHSIM_LANES_ONE_AVX_REGISTER)
 #define CLOTHSIM_LANES_BY_REGISTER 1
 using Register = __m256d;
@@ -152,9 +155,7 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
 #elif defined(CLOTHSIM_LANES_ONE_AVX_REGISTER)
   return static_cast<unsigned>(_mm256_movemask_pd(reinterpret_cast<const __m256d&>(v)));
 #elif defined(__SSE2__)
-  const __m128d* q = reinterpret_cast<const __m128d*>(&v);
-  return static_cast<unsigned>(_mm_movemask_pd(q[0]) | _mm_movemask_pd(q[1]) << 2 |
-                               _mm_movemask_pd(q[2]) << 4 | _mm_movemask_pd(q[3]) << 6);
+  return mask_of([&](int r) { return registers_of(v)[r]; });
 #else
   unsigned bits = 0;
   for (int l = 0; l < lane_count; ++l) bits |= static_cast<unsigned>(v[l] & 1) << l;
@@ -228,7 +229,7 @@ inline unsigned lanes_before(int count) { return count >= lane_count ? all_lanes
 #elif defined(__SSE2__)
   Lanes r;
   __m128d* out = reinterpret_cast<__m128d*>(&r);
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < registers_per_vector; ++k) {
     const unsigned two = mask >> (2 * k);
     const __m128d m = _mm_castsi128_pd(_mm_set_epi64x(-std::int64_t(two >> 1 & 1), -std::int64_t(two & 1)));
     out[k] = _mm_or_pd(_mm_and_pd(m, registers_of(a)[k]), _mm_andnot_pd(m, registers_of(b)[k]));
@@ -282,7 +283,7 @@ inline Lanes square_root(const Lanes& v) {
   Lanes r;
   const __m128d* q = reinterpret_cast<const __m128d*>(&v);
   __m128d* out = reinterpret_cast<__m128d*>(&r);
-  for (int h = 0; h < 4; ++h) out[h] = _mm_sqrt_pd(q[h]);
+  for (int h = 0; h < registers_per_vector; ++h) out[h] = _mm_sqrt_pd(q[h]);
   return r;
 #elif defined(__wasm_simd128__)
   // WebAssembly (the browser build): two lanes per instruction; the loop
@@ -311,7 +312,7 @@ inline Lanes joined_lanes(const Lanes& a, const Lanes& b, int first) {
   return reinterpret_cast<const Lanes&>(r);
 #elif defined(__GNUC__) && !defined(__clang__)
   // (first is a constant where the kernels call this: GCC then picks the shuffles)
-#if defined(CLOTHSIM_LANES_ONE_AVX_REGISTER)
+#if CLOTHSIM_LANE_COUNT == 4
   return __builtin_shuffle(a, b, LaneBits{0, 1, 2, 3} + first);
 #else
   return __builtin_shuffle(a, b, LaneBits{0, 1, 2, 3, 4, 5, 6, 7} + first);
