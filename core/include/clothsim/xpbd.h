@@ -78,7 +78,7 @@ struct XpbdWorkspace {
   std::array<std::uint32_t, 3> grid_cells{};            // along x, y, z
   std::vector<std::uint32_t> mass_cell, mass_entry;     // per mass: its cell, its entry
   std::vector<std::uint32_t> cell_start, cell_entries;  // per cell: first entry; per entry: the mass
-  std::vector<int> entry_column, entry_row;  // per entry: the mass's place in the grid
+  std::vector<int> entry_column, entry_row;             // per entry: the mass's place in the grid
   Coords entry_position;
   // each thread's pairs (i << 32 | j) found in a build, and where each i's
   // pairs start in the list (and a cursor for filling it)
