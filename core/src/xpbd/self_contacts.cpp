@@ -256,8 +256,17 @@ void order_pairs(const ClothModel& model, const XpbdContactRule& rule, XpbdWorks
   // each i's pairs by j: the candidates in (i, j) order, whatever the threads found first
   for (int i = begin; i < end; ++i) {
     const std::size_t first = ws.pair_start[i], last = ws.pair_start[i + 1];
-    std::sort(ws.candidate_j.begin() + static_cast<std::ptrdiff_t>(first),
-              ws.candidate_j.begin() + static_cast<std::ptrdiff_t>(last));
+    int* j = ws.candidate_j.data();
+    if (last - first > 32) {
+      std::sort(j + first, j + last);
+    } else {  // a mass has a few candidates: an insertion sort, without std::sort's set-up
+      for (std::size_t k = first + 1; k < last; ++k) {
+        const int v = j[k];
+        std::size_t m = k;
+        for (; m > first && j[m - 1] > v; --m) j[m] = j[m - 1];
+        j[m] = v;
+      }
+    }
     for (std::size_t k = first; k < last; ++k) {
       // the square root only where it can be below the distance (most pairs are farther apart at rest)
       const Vec3 apart = model.rest_position[i] - model.rest_position[ws.candidate_j[k]];
