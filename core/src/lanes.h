@@ -272,15 +272,16 @@ inline Lanes square_root(const Lanes& v) {
   for (int h = 0; h < 4; ++h) out[h] = _mm_sqrt_pd(q[h]);
   return r;
 #elif defined(__wasm_simd128__)
-  // WebAssembly (the browser build): two lanes per instruction; the loop
-  // below stays scalar there
+  // WebAssembly (the browser build): two lanes per instruction, split and
+  // joined by constant shuffles (a loop over the pairs indexes the vector
+  // through memory)
   using Pair = double __attribute__((vector_size(2 * sizeof(double))));
-  Lanes r;
-  for (int k = 0; k < lane_count; k += 2) {
-    const Pair root = __builtin_wasm_sqrt_f64x2(Pair{v[k], v[k + 1]});
-    r[k] = root[0], r[k + 1] = root[1];
-  }
-  return r;
+  const Pair r0 = __builtin_wasm_sqrt_f64x2(__builtin_shufflevector(v, v, 0, 1));
+  const Pair r1 = __builtin_wasm_sqrt_f64x2(__builtin_shufflevector(v, v, 2, 3));
+  const Pair r2 = __builtin_wasm_sqrt_f64x2(__builtin_shufflevector(v, v, 4, 5));
+  const Pair r3 = __builtin_wasm_sqrt_f64x2(__builtin_shufflevector(v, v, 6, 7));
+  return __builtin_shufflevector(__builtin_shufflevector(r0, r1, 0, 1, 2, 3),
+                                 __builtin_shufflevector(r2, r3, 0, 1, 2, 3), 0, 1, 2, 3, 4, 5, 6, 7);
 #else
   Lanes r;
   for (int l = 0; l < lane_count; ++l) r[l] = std::sqrt(v[l]);
