@@ -151,6 +151,13 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
   const __m128d* q = reinterpret_cast<const __m128d*>(&v);
   return static_cast<unsigned>(_mm_movemask_pd(q[0]) | _mm_movemask_pd(q[1]) << 2 |
                                _mm_movemask_pd(q[2]) << 4 | _mm_movemask_pd(q[3]) << 6);
+#elif defined(__wasm_simd128__)
+  // WebAssembly: one bitmask per pair of lanes (clang keeps the lane-by-lane
+  // loop below a loop, through memory)
+  return __builtin_wasm_bitmask_i64x2(__builtin_shufflevector(v, v, 0, 1)) |
+         __builtin_wasm_bitmask_i64x2(__builtin_shufflevector(v, v, 2, 3)) << 2 |
+         __builtin_wasm_bitmask_i64x2(__builtin_shufflevector(v, v, 4, 5)) << 4 |
+         __builtin_wasm_bitmask_i64x2(__builtin_shufflevector(v, v, 6, 7)) << 6;
 #else
   unsigned bits = 0;
   for (int l = 0; l < lane_count; ++l) bits |= static_cast<unsigned>(v[l] & 1) << l;
@@ -231,6 +238,10 @@ inline unsigned lanes_before(int count) { return count >= lane_count ? 0xffu : (
     out[k] = _mm_or_pd(_mm_and_pd(m, registers_of(a)[k]), _mm_andnot_pd(m, registers_of(b)[k]));
   }
   return r;
+#elif defined(__wasm_simd128__)
+  // WebAssembly: the mask's bits as lanes of all ones, then one select
+  const LaneBits bit = {1, 2, 4, 8, 16, 32, 64, 128};
+  return ((LaneBits{} + mask) & bit) != 0 ? a : b;
 #else
   Lanes r;
   for (int l = 0; l < lane_count; ++l) r[l] = mask >> l & 1 ? a[l] : b[l];
