@@ -21,11 +21,13 @@ set(preload)
 foreach(dir scene shaders textures)
   list(APPEND preload "SHELL:--preload-file ${CMAKE_BINARY_DIR}/${dir}@/clothsim/${dir}")
 endforeach()
+# webgl_state_cache.js runs before the viewer: the GL state ImGui reads back each frame, kept in the page
+set(webgl_state_cache ${CMAKE_CURRENT_SOURCE_DIR}/webgl_state_cache.js)
 target_link_options(clothsim_web PRIVATE ${preload} -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=64MB
-  -sEXPORTED_RUNTIME_METHODS=FS)
+  -sEXPORTED_RUNTIME_METHODS=FS "SHELL:--pre-js ${webgl_state_cache}")
 set_target_properties(clothsim_web PROPERTIES OUTPUT_NAME index SUFFIX .js
   RUNTIME_OUTPUT_DIRECTORY ${CLOTHSIM_WEB_SITE_DIR}
-  LINK_DEPENDS ${CLOTHSIM_DATA_STAMP})
+  LINK_DEPENDS "${CLOTHSIM_DATA_STAMP};${webgl_state_cache}")
 add_custom_command(TARGET clothsim_web POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/index.html ${CLOTHSIM_WEB_SITE_DIR}/index.html
   COMMENT "Copying index.html next to the page's script")
