@@ -7,7 +7,13 @@ namespace clothsim {
 
 class ShadowMap {
  public:
+#ifdef __EMSCRIPTEN__
+  // texels per side; a quarter of the texels in the page, whose browser may
+  // draw in software on the cores that step (docs/web.md, "Speed")
+  static constexpr int size = 1024;
+#else
   static constexpr int size = 2048;  // texels per side
+#endif
   ShadowMap();
   ~ShadowMap();
   ShadowMap(const ShadowMap&) = delete;

@@ -21,7 +21,14 @@ std::unique_ptr<Window> Window::open(int width, int height, const std::string& t
     error = "no display to open a window on (" + last_glfw_error + ")";
     return nullptr;
   }
+#ifdef __EMSCRIPTEN__
+  // the page's context draws without multisampling: a browser without a GPU
+  // rasterises on the cores that step, and 4 samples cost it about a third of
+  // its drawing (docs/web.md, "Speed")
+  glfwWindowHint(GLFW_SAMPLES, 0);
+#else
   glfwWindowHint(GLFW_SAMPLES, 4);
+#endif
 #ifndef __EMSCRIPTEN__  // in the page: a WebGL 2 context on the canvas, sized by the page
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
