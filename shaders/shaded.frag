@@ -59,6 +59,16 @@ float light_reaching(vec3 geometric_normal) {
       vec2(-0.916, 0.458), vec2(-0.815, -0.879), vec2(-0.383, 0.277), vec2(0.975, 0.756),
       vec2(0.443, -0.975), vec2(0.537, -0.474), vec2(-0.265, -0.419), vec2(0.792, 0.191),
       vec2(-0.242, 0.997), vec2(-0.814, 0.914), vec2(0.200, 0.786), vec2(0.144, -0.141));
+#ifdef GL_ES
+  // WebGL (the page, often drawn by a software rasteriser): four taps on the
+  // disk's rim first (left, top right, bottom, top); where they agree the
+  // point is wholly lit or wholly in shadow and the other twelve are skipped
+  const int rim[4] = int[](0, 7, 8, 12);
+  float rim_lit = 0.0;
+  for (int k = 0; k < 4; ++k)
+    rim_lit += texture(u_shadow_map, vec3(p.xy + disk[rim[k]] * kernel * u_shadow_texel, p.z - 0.0004));
+  if (rim_lit == 0.0 || rim_lit == 4.0) return rim_lit / 4.0;
+#endif
   float lit = 0.0;
   for (int k = 0; k < 16; ++k)
     lit += texture(u_shadow_map, vec3(p.xy + disk[k] * kernel * u_shadow_texel, p.z - 0.0004));
