@@ -4,6 +4,7 @@
 // colour on the right, the settings panel on the left) and reads the page's
 // counters (window.clothsim_status), printing its realtime factor. Then a
 // scene file dropped onto the canvas opens, P pauses, S offers a PNG download,
+// V twice offers the recorded PNG frames, E twice the exported OBJ frames,
 // and ?solver=xpbd in the address runs the other solver.
 //   node page_test.mjs SITE_DIR OUT_DIR [SECONDS]
 // Exits 77 (skipped) when the site or the browser is missing. The DevTools
@@ -260,7 +261,8 @@ async function main() {
       const name = this.download;
       fetch(this.href).then((r) => r.arrayBuffer()).then((b) => {
         const head = Array.from(new Uint8Array(b.slice(0, 4)));
-        window.caught_downloads.push({ name, bytes: b.byteLength, png: head.join() === "137,80,78,71" });
+        window.caught_downloads.push({ name, bytes: b.byteLength, png: head.join() === "137,80,78,71",
+                                       text: new TextDecoder().decode(b.slice(0, 200)) });
       });
     };
   })()`);
@@ -268,9 +270,35 @@ async function main() {
   let download = null;
   for (const start = Date.now(); Date.now() - start < 20000 && !download; await sleep(250))
     download = await page.evaluate("window.caught_downloads[0] || null");
-  console.log(`page: S offered ${JSON.stringify(download)}`);
+  console.log(`page: S offered ${JSON.stringify(download && { ...download, text: undefined })}`);
   check(download && /^clothsim-.*\.png$/.test(download.name) && download.png && download.bytes > 10000,
         "S offered no PNG screenshot download");
+
+  // V while paused records a PNG a displayed frame; the second V offers them
+  const downloads_after = async (letter, wait_ms) => {
+    await page.evaluate("window.caught_downloads = []");
+    await press(letter);
+    await sleep(wait_ms);
+    await press(letter);
+    let caught = [];
+    for (let last = -1, start = Date.now(); Date.now() - start < 20000; await sleep(500)) {
+      caught = await page.evaluate("window.caught_downloads");
+      if (caught.length > 0 && caught.length === last) break;  // settled
+      last = caught.length;
+    }
+    return caught;
+  };
+  const frames = await downloads_after("v", 1500);
+  console.log(`page: V offered ${frames.length} files, the first ${JSON.stringify(frames[0]?.name)}`);
+  check(frames.length >= 1 && frames.every((f) => f.png && /\.png$/.test(f.name) && f.bytes > 10000),
+        "V then V offered no PNG frames");
+  // E while running exports an OBJ a simulated frame; the second E offers them
+  await press("p");
+  const objs = await downloads_after("e", 2000);
+  const mass_lines = (f) => (f.text.match(/^v /gm) || []).length;
+  console.log(`page: E offered ${objs.length} files, the first ${JSON.stringify(objs[0]?.name)}`);
+  check(objs.length >= 2 && objs.every((f) => /\.obj$/.test(f.name) && !f.png && mass_lines(f) >= 2),
+        "E then E offered no OBJ frames (files of v lines)");
 
   // the other solver, from the address
   await page.send("Page.navigate", { url: `http://127.0.0.1:${port}/index.html?scene=sphere&solver=xpbd` });
