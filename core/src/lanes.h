@@ -156,6 +156,13 @@ inline double add_set_lanes_in_order(double s, const Lanes& v, unsigned mask) {
   return static_cast<unsigned>(_mm256_movemask_pd(reinterpret_cast<const __m256d&>(v)));
 #elif defined(__SSE2__)
   return mask_of([&](int r) { return registers_of(v)[r]; });
+#elif defined(__wasm_simd128__)
+  // WebAssembly: one bitmask per pair of lanes (clang keeps the lane-by-lane
+  // loop below a loop, through memory)
+  return __builtin_wasm_bitmask_i64x2(__builtin_shufflevector(v, v, 0, 1)) |
+         __builtin_wasm_bitmask_i64x2(__builtin_shufflevector(v, v, 2, 3)) << 2 |
+         __builtin_wasm_bitmask_i64x2(__builtin_shufflevector(v, v, 4, 5)) << 4 |
+         __builtin_wasm_bitmask_i64x2(__builtin_shufflevector(v, v, 6, 7)) << 6;
 #else
   unsigned bits = 0;
   for (int l = 0; l < lane_count; ++l) bits |= static_cast<unsigned>(v[l] & 1) << l;
@@ -235,6 +242,10 @@ inline unsigned lanes_before(int count) { return count >= lane_count ? all_lanes
     out[k] = _mm_or_pd(_mm_and_pd(m, registers_of(a)[k]), _mm_andnot_pd(m, registers_of(b)[k]));
   }
   return r;
+#elif defined(__wasm_simd128__)
+  // WebAssembly: the mask's bits as lanes of all ones, then one select
+  const LaneBits bit = {1, 2, 4, 8, 16, 32, 64, 128};
+  return ((LaneBits{} + mask) & bit) != 0 ? a : b;
 #else
   Lanes r;
   for (int l = 0; l < lane_count; ++l) r[l] = mask >> l & 1 ? a[l] : b[l];
@@ -286,15 +297,16 @@ inline Lanes square_root(const Lanes& v) {
   for (int h = 0; h < registers_per_vector; ++h) out[h] = _mm_sqrt_pd(q[h]);
   return r;
 #elif defined(__wasm_simd128__)
-  // WebAssembly (the browser build): two lanes per instruction; the loop
-  // below stays scalar there
+  // WebAssembly (the browser build): two lanes per instruction, split and
+  // joined by constant shuffles (a loop over the pairs indexes the vector
+  // through memory)
   using Pair = double __attribute__((vector_size(2 * sizeof(double))));
-  Lanes r;
-  for (int k = 0; k < lane_count; k += 2) {
-    const Pair root = __builtin_wasm_sqrt_f64x2(Pair{v[k], v[k + 1]});
-    r[k] = root[0], r[k + 1] = root[1];
-  }
-  return r;
+  const Pair r0 = __builtin_wasm_sqrt_f64x2(__builtin_shufflevector(v, v, 0, 1));
+  const Pair r1 = __builtin_wasm_sqrt_f64x2(__builtin_shufflevector(v, v, 2, 3));
+  const Pair r2 = __builtin_wasm_sqrt_f64x2(__builtin_shufflevector(v, v, 4, 5));
+  const Pair r3 = __builtin_wasm_sqrt_f64x2(__builtin_shufflevector(v, v, 6, 7));
+  return __builtin_shufflevector(__builtin_shufflevector(r0, r1, 0, 1, 2, 3),
+                                 __builtin_shufflevector(r2, r3, 0, 1, 2, 3), 0, 1, 2, 3, 4, 5, 6, 7);
 #else
   Lanes r;
   for (int l = 0; l < lane_count; ++l) r[l] = std::sqrt(v[l]);
