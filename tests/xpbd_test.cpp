@@ -188,6 +188,7 @@ TEST(XpbdNeighbours, ListsFromASearchWithSlackAreTheListsOfANewSearch) {
   EXPECT_EQ(reused.has_neighbours, fresh.has_neighbours);
   EXPECT_EQ(reused.searches, 1u);
   EXPECT_EQ(reused.builds, 2u);
+  EXPECT_EQ(xpbd::search_slack(state, reused, rule), rule.slack);  // nothing moved since the list
   XpbdContactRule wider = rule;
   wider.distance *= 1.5;
   EXPECT_FALSE(xpbd::candidates_still_valid(model, state, wider, reused));
@@ -195,6 +196,7 @@ TEST(XpbdNeighbours, ListsFromASearchWithSlackAreTheListsOfANewSearch) {
             state.get(7) + Vec3(0.75 * rule.slack, 0.0, 0.0));  // 7 and 9: 1.5 slack relative to each other
   state.set(9, state.get(9) - Vec3(0.75 * rule.slack, 0.0, 0.0));
   EXPECT_FALSE(xpbd::candidates_still_valid(model, state, rule, reused));
+  EXPECT_EQ(xpbd::search_slack(state, reused, rule), 0.0);  // a frame like this one would not reuse them
 }
 
 // Masses spread over a kilometre, a few of them not finite: the grid's cells

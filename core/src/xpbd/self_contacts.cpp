@@ -146,6 +146,10 @@ bool candidates_still_valid(const ClothModel& model, const ClothState& state, co
          moved_less_than(state, ws.candidates_at, ws.candidate_slack);
 }
 
+double search_slack(const ClothState& state, const XpbdWorkspace& ws, const XpbdContactRule& rule) {
+  return ws.built && moved_less_than(state, ws.built_at, rule.slack) ? rule.slack : 0.0;
+}
+
 void sort_into_cells(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
                      double slack, XpbdWorkspace& ws, int threads) {
   const int n = model.particle_count;

@@ -19,6 +19,12 @@ bool neighbours_still_valid(const ClothState& state, const XpbdWorkspace& ws, co
 bool candidates_still_valid(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
                             const XpbdWorkspace& ws);
 
+// How much farther a frame's search reaches: the rule's slack where no two
+// masses closed in by more than it since the last list (a cloth at rest or
+// nearly), so a frame like the last would make its list from the
+// candidates; none otherwise, where the wider search would not pay.
+double search_slack(const ClothState& state, const XpbdWorkspace& ws, const XpbdContactRule& rule);
+
 // Searches the grid for the candidates at the state's positions, reaching
 // `slack` farther, and makes the list from them. On one thread; a team
 // does it in the steps below, in this order, with barriers between them

@@ -33,17 +33,22 @@ struct XpbdContext {
   bool self_collision;
   bool& rebuild;  // the self-contact stage's decisions, shared by the team
   bool& search;
+  double& slack;
 };
 
 // The neighbour list at the state's positions, made from the candidates
-// of the last search while they hold, else from a new one, reaching `slack`
-// farther, by the whole team (self_contacts.h's steps): the list a search
-// at this state finds, whatever the thread count.
-void make_neighbour_list(const XpbdContext& c, StageTeam& team, double slack) {
+// of the last search while they hold, else from a new one by the whole team
+// (self_contacts.h's steps): the list a search at this state finds,
+// whatever the thread count. A frame's search may reach a slack farther
+// (search_slack), one mid-frame does not.
+void make_neighbour_list(const XpbdContext& c, StageTeam& team, bool frame_start) {
   XpbdWorkspace& xws = c.ws.xpbd;
-  team.serial([&] { c.search = !contacts::candidates_still_valid(c.model, c.state, c.rule, xws); });
+  team.serial([&] {
+    c.search = !contacts::candidates_still_valid(c.model, c.state, c.rule, xws);
+    c.slack = frame_start ? contacts::search_slack(c.state, xws, c.rule) : 0.0;
+  });
   if (c.search) {
-    team.serial([&] { contacts::sort_into_cells(c.model, c.state, c.rule, slack, xws, team.size()); });
+    team.serial([&] { contacts::sort_into_cells(c.model, c.state, c.rule, c.slack, xws, team.size()); });
     const Range mine = team.share(c.model.particle_count);
     contacts::find_pairs(c.model, c.state, c.rule, xws, team.thread(), mine.begin, mine.end);
     team.serial([&] { contacts::gather_pairs(xws, team.size()); });
@@ -108,11 +113,10 @@ bool frame_start(const XpbdContext& c) {
 
 // gravity, wind and inertia: where each mass would go unconstrained; a
 // frame starts with the neighbour list of its first state, so a frame
-// depends on that state alone (the viewer's history restores no list); its
-// search reaches the slack farther, so that frames at rest reuse it
+// depends on that state alone (the viewer's history restores no list)
 void predict_stage(const XpbdContext& c, StageTeam& team) {
   if (c.self_collision && frame_start(c)) {
-    make_neighbour_list(c, team, c.rule.slack);
+    make_neighbour_list(c, team, true);
     team.end_stage(c.ws.profile.self_collision);
   }
   if (c.params.wind.enabled()) team.serial([&] { accumulate_wind_forces(c.model, c.params, c.state, c.ws); });
@@ -137,7 +141,7 @@ void springs_stage(const XpbdContext& c, StageTeam& team) {
 void self_contact_stage(const XpbdContext& c, StageTeam& team) {
   if (!c.self_collision) return;
   team.serial([&] { c.rebuild = !contacts::neighbours_still_valid(c.state, c.ws.xpbd, c.rule); });
-  if (c.rebuild) make_neighbour_list(c, team, 0.0);
+  if (c.rebuild) make_neighbour_list(c, team, false);
   team.end_stage(c.ws.profile.self_collision,
                  [&] { contacts::project_contacts(c.model, c.state, c.ws.xpbd, c.params.self_friction); });
 }
@@ -174,6 +178,7 @@ void xpbd_simulate_steps(const ClothModel& model, const Colliders& colliders, co
   const int threads = step_team_size(model, options);
   size_workspace(model, threads, ws.xpbd);
   bool rebuild = false, search = false;
+  double slack = 0.0;
   const XpbdContext c{model,
                       colliders,
                       params,
@@ -184,7 +189,8 @@ void xpbd_simulate_steps(const ClothModel& model, const Colliders& colliders, co
                       {},
                       params.self_collision != SelfCollisionMode::off,
                       rebuild,
-                      search};
+                      search,
+                      slack};
   StageTeam::run(threads, [&](StageTeam& team) {
     for (int s = 0; s < steps; ++s) {
       predict_stage(c, team);
