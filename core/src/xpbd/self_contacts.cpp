@@ -206,13 +206,25 @@ void find_pairs(const ClothModel& model, const ClothState& state, const XpbdCont
     // the masses of entries [first, last) near i, but for its grid
     // neighbours (one row or column apart), which its springs hold
     const auto scan = [&](std::uint32_t first, std::uint32_t last) {
-      for (std::uint32_t e = first; e < last; ++e) {
-        const double dx = xi - ex[e], dy = yi - ey[e], dz = zi - ez[e];
-        if (!(dx * dx + dy * dy + dz * dz < reach2)) continue;
-        if (std::abs(column - ws.entry_column[e]) <= 1 && std::abs(row - ws.entry_row[e]) <= 1) continue;
-        const int j = static_cast<int>(ws.cell_entries[e]);
-        const int lo = std::min(i, j), hi = std::max(i, j);
-        out.push_back(static_cast<std::uint64_t>(lo) << 32 | static_cast<std::uint32_t>(hi));
+      // the near entries gathered without a branch (a test's outcome is a
+      // coin toss to the predictor), then those few looked at
+      constexpr std::uint32_t chunk = 64;
+      std::uint32_t near[chunk];
+      for (std::uint32_t start = first; start < last; start += chunk) {
+        const std::uint32_t stop = std::min(last, start + chunk);
+        std::uint32_t count = 0;
+        for (std::uint32_t e = start; e < stop; ++e) {
+          const double dx = xi - ex[e], dy = yi - ey[e], dz = zi - ez[e];
+          near[count] = e;
+          count += dx * dx + dy * dy + dz * dz < reach2;
+        }
+        for (std::uint32_t k = 0; k < count; ++k) {
+          const std::uint32_t e = near[k];
+          if (std::abs(column - ws.entry_column[e]) <= 1 && std::abs(row - ws.entry_row[e]) <= 1) continue;
+          const int j = static_cast<int>(ws.cell_entries[e]);
+          const int lo = std::min(i, j), hi = std::max(i, j);
+          out.push_back(static_cast<std::uint64_t>(lo) << 32 | static_cast<std::uint32_t>(hi));
+        }
       }
     };
     // the forward half of i's 3 x 3 x 3 block, so each pair is tested once:
