@@ -70,7 +70,7 @@ struct XpbdWorkspace {
   } candidate_basis;
   bool searched = false;
   std::uint64_t searches = 0;  // grid searches since the workspace was made
-  // the grid behind the build: a box of cells around the cloth, the masses
+  // the grid behind the search: a box of cells around the cloth, the masses
   // sorted by cell (the z cells of one x, y column in a row), each entry
   // with its own copy of the position so a cell's masses are read in a row
   std::array<double, 3> grid_origin{};

@@ -93,8 +93,9 @@ void place_grid(const ClothState& state, double reach, XpbdWorkspace& ws) {
   for (int axis = 0; axis < 3; ++axis) ws.grid_cells[axis] = static_cast<std::uint32_t>(cells[axis]);
 }
 
-// The cell holding a position; a position that is not finite goes in cell 0
-// and is near nothing.
+// The cell holding a position. A NaN coordinate counts as cell 0 and an
+// infinite one as the box's edge: either way the mass is near nothing, its
+// distances not being finite.
 std::uint32_t cell_of(const XpbdWorkspace& ws, double x, double y, double z) {
   const double p[3] = {x, y, z};
   std::uint32_t c[3] = {0, 0, 0};
