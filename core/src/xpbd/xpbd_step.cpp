@@ -45,7 +45,7 @@ void make_neighbour_list(const XpbdContext& c, StageTeam& team, bool frame_start
   XpbdWorkspace& xws = c.ws.xpbd;
   team.serial([&] {
     c.search = !contacts::candidates_still_valid(c.model, c.state, c.rule, xws);
-    c.slack = frame_start ? contacts::search_slack(c.state, xws, c.rule) : 0.0;
+    c.slack = c.search && frame_start ? contacts::search_slack(c.state, xws, c.rule) : 0.0;
   });
   if (c.search) {
     team.serial([&] { contacts::sort_into_cells(c.model, c.state, c.rule, c.slack, xws, team.size()); });
