@@ -227,41 +227,53 @@ TEST(XpbdNeighbours, AWideOrBrokenCloudGrowsTheCellsAndMissesNoPair) {
   EXPECT_EQ(ws.has_neighbours[8], 0);
 }
 
-// Every colour sweep against xpbd_distance over the same springs, one by one.
+// Every colour sweep against xpbd_distance over the same springs, one by
+// one: the compliant step, and the limit alone (gain 0), where rows whose
+// springs are all within the limit are left as they are.
 TEST(XpbdSweeps, EachColourGivesAPlainLoopsBits) {
   Scene s = shipped_scene("pinned2.json");
   s.cloth.num_width_points = 13;
   s.cloth.num_height_points = 11;
   s.cloth.pinned = {{0, 0}, {12, 0}};
   const ClothModel model = build_cloth_model(s.cloth);
-  ClothState state = model.initial_state();
+  ClothState start = model.initial_state();
   for (int i = 0; i < model.particle_count; ++i)  // every spring off its rest length
-    state.set(
-        i, state.get(i) * 1.08 + Vec3(0.003 * std::sin(i), 0.002 * std::cos(3 * i), 0.004 * std::sin(7 * i)));
-  state.spring_alive[2][40] = 0.0f;  // one torn spring
-  const sweeps::ConstraintGains gains = sweeps::constraint_gains(model, s.params);
-  std::vector<double> scratch(sweeps::row_scratch_size(model));
-  for (int f = 0; f < spring_family_count; ++f) {
-    const SpringFamily& fam = model.spring_families[f];
-    for (int colour = 0; colour < 2; ++colour) {
-      ClothState plain = state;
-      for (int a = 0; a < model.particle_count; ++a) {
-        if (fam.exists[a] == 0.0 || state.spring_alive[f][a] == 0.0f) continue;
-        const int x = a % 13, y = a / 13;
-        const int chain = fam.dy == 0 ? x / std::abs(fam.dx) : y / std::abs(fam.dy);
-        if ((chain & 1) != colour) continue;
-        const int b = static_cast<int>(a - fam.offset);
-        Vec3 pa = plain.get(a), pb = plain.get(b);
-        xpbd_distance(pa, pb, model.free_weight[a], model.free_weight[b], fam.rest_length[a], gains.gain,
-                      gains.compliant[f]);
-        plain.set(a, pa);
-        plain.set(b, pb);
+    start.set(
+        i, start.get(i) * 1.08 + Vec3(0.003 * std::sin(i), 0.002 * std::cos(3 * i), 0.004 * std::sin(7 * i)));
+  for (int i = 4 * 13; i < 7 * 13; ++i) start.set(i, model.rest_position[i]);  // rows 4-6 at rest
+  start.spring_alive[2][40] = 0.0f;  // one torn spring
+  const sweeps::ConstraintGains compliant = sweeps::constraint_gains(model, s.params);
+  const sweeps::ConstraintGains limit_only{};
+  for (const sweeps::ConstraintGains& gains : {compliant, limit_only}) {
+    ClothState state = start;
+    int moved = 0;
+    for (int f = 0; f < spring_family_count; ++f) {
+      const SpringFamily& fam = model.spring_families[f];
+      for (int colour = 0; colour < 2; ++colour) {
+        ClothState plain = state;
+        for (int a = 0; a < model.particle_count; ++a) {
+          if (fam.exists[a] == 0.0 || state.spring_alive[f][a] == 0.0f) continue;
+          const int x = a % 13, y = a / 13;
+          const int chain = fam.dy == 0 ? x / std::abs(fam.dx) : y / std::abs(fam.dy);
+          if ((chain & 1) != colour) continue;
+          const int b = static_cast<int>(a - fam.offset);
+          Vec3 pa = plain.get(a), pb = plain.get(b);
+          xpbd_distance(pa, pb, model.free_weight[a], model.free_weight[b], fam.rest_length[a], gains.gain,
+                        gains.compliant[f]);
+          plain.set(a, pa);
+          plain.set(b, pb);
+        }
+        const sweeps::RowSpan rows = sweeps::family_rows(model, f);
+        const ClothState before = state;
+        sweeps::sweep_family_colour(model, gains, state, f, colour, rows.begin, rows.end);
+        for (int i = 0; i < model.particle_count; ++i) {
+          ASSERT_EQ(state.get(i), plain.get(i))
+              << "family " << f << " colour " << colour << " mass " << i << " gain " << gains.gain;
+          moved += state.get(i) != before.get(i);
+        }
       }
-      const sweeps::RowSpan rows = sweeps::family_rows(model, f);
-      sweeps::sweep_family_colour(model, gains, state, f, colour, rows.begin, rows.end, scratch.data());
-      for (int i = 0; i < model.particle_count; ++i)
-        ASSERT_EQ(state.get(i), plain.get(i)) << "family " << f << " colour " << colour << " mass " << i;
     }
+    EXPECT_GT(moved, 100) << "gain " << gains.gain;  // the stretched rows were projected
   }
 }
 

@@ -84,14 +84,14 @@ struct XpbdWorkspace {
   // pairs start in the list (and a cursor for filling it)
   std::vector<std::vector<std::uint64_t>> thread_pairs;
   std::vector<std::size_t> pair_start, pair_fill;
-  // tethers (long-range attachments): for mass i, tether_pin[k] and
-  // tether_length[k] for k in [tether_start[i], tether_start[i + 1]);
-  // made again when the pins change
-  std::vector<int> tether_start, tether_pin;
+  // tethers (long-range attachments): mass i's k-th pin tether_pin[k n + i]
+  // and its length tether_length[k n + i], k < tether_count (every mass
+  // has as many; a pinned mass is its own pin at an infinite length); made
+  // again when the pins change
+  int tether_count = 0;
+  std::vector<int> tether_pin;
   std::vector<double> tether_length;
   std::vector<std::uint8_t> tethered_pins;  // the model's pinned flags they were made for
-  // each thread's row of moves for the families along rows (two phases)
-  std::vector<double> row_scratch;
 };
 
 // Contact push and friction for one pair (pure, for tests): moves pi and pj

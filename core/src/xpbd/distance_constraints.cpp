@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 // xpbd_distance() (xpbd.h) is no kernel: once, in the baseline target's
 // copy of this file (simd_target.h), in namespace clothsim itself.
@@ -32,17 +33,41 @@ CLOTHSIM_SIMD_BEGIN
 namespace xpbd {
 namespace {
 
+// The XPBD step's share of the way to rest for a spring whose ends' free
+// weights sum to n (0, 1 or 2), as xpbd_distance() computes it:
+// n gain / (n gain + 1). Taken from two constants, so no spring divides for it.
+struct StepShares {
+  double one, two;
+};
+inline StepShares step_shares(double gain) { return {gain / (gain + 1.0), 2.0 * gain / (2.0 * gain + 1.0)}; }
+
 // One spring's projection for the sweeps, the same operations as
 // xpbd_distance(): the share of (dx, dy, dz), the spring from b to a, by
-// which its ends close in; `live` 0 for a torn spring or one of the other
-// colour. Two pinned ends (n = 0) have shares 0 and move nothing.
-[[gnu::always_inline]] inline double spring_shift(double dx, double dy, double dz, double n, double gain,
+// which its ends close in; `live` 0 for a torn spring. Two pinned ends
+// (n = 0) have shares 0 and move nothing.
+[[gnu::always_inline]] inline double spring_shift(double dx, double dy, double dz, double n, StepShares shares,
                                                   double rest, double live) {
   const double l = std::sqrt(dx * dx + dy * dy + dz * dz);
-  const double g = n * gain / (n * gain + 1.0);
+  const double g = n > 1.5 ? shares.two : shares.one;
   const double stepped = l - g * (l - rest), limit = 1.1 * rest;
   const double target = stepped < limit ? stepped : limit;
   return l > 0.0 ? live * (l - target) / l : 0.0;
+}
+
+// Whether a limit-only sweep (gain 0) may leave springs [0, len) as they
+// are: every one shorter than 0.99999 of its limit, where the projection
+// moves nothing (its length is within the limit), so the bits are those of
+// projecting them. A cheap pass: no square root, no division.
+[[gnu::noinline]] bool all_within_limit(const double* __restrict ax, const double* __restrict ay,
+                                        const double* __restrict az, const double* __restrict bx,
+                                        const double* __restrict by, const double* __restrict bz,
+                                        const float* __restrict limit_squared, int len) {
+  int over = 0;
+  for (int q = 0; q < len; ++q) {
+    const double dx = ax[q] - bx[q], dy = ay[q] - by[q], dz = az[q] - bz[q];
+    over += !(dx * dx + dy * dy + dz * dz < 0.99999 * limit_squared[q]);
+  }
+  return over == 0;
 }
 
 // The springs of one colour in slots [begin, end) of a row, whose ends b =
@@ -52,81 +77,88 @@ namespace {
                                          double* __restrict bx, double* __restrict by, double* __restrict bz,
                                          const double* __restrict wa, const double* __restrict wb,
                                          const double* __restrict rest, const float* __restrict alive,
-                                         double gain, int len) {
+                                         StepShares shares, int len) {
   for (int q = 0; q < len; ++q) {
     const double n = wa[q] + wb[q];
     const double dx = ax[q] - bx[q], dy = ay[q] - by[q], dz = az[q] - bz[q];
-    const double shift = spring_shift(dx, dy, dz, n, gain, rest[q], alive[q]);
+    const double shift = spring_shift(dx, dy, dz, n, shares, rest[q], alive[q]);
     const double share_a = n > 1.5 ? 0.5 : wa[q], share_b = n > 1.5 ? 0.5 : wb[q];
     ax[q] -= share_a * shift * dx, ay[q] -= share_a * shift * dy, az[q] -= share_a * shift * dz;
     bx[q] += share_b * shift * dx, by[q] += share_b * shift * dy, bz[q] += share_b * shift * dz;
   }
 }
 
-// The springs of one colour along a row (b = a - step, step 1 or 2): first
-// every slot's moves of its two ends from the row as it is (zero for the
-// other colour), then each mass takes the move of the one spring of this
-// colour it is an end of: move_a[m] from slot m, move_b[m + step] from slot m + step.
+// The springs of one colour along a row (b = a - step, step 1 or 2), in
+// place: slot a's spring is this colour's where (a / step) is odd for
+// colour 1, even for colour 0, so the colour's springs are the runs of
+// `step` slots every 2 step slots, and each mass is an end of one of them
+// at most: any order of them gives the plain loop's bits.
 template <int step>
 [[gnu::noinline]] void sweep_along_row(double* __restrict x, double* __restrict y, double* __restrict z,
                                        const double* __restrict w, const double* __restrict rest,
-                                       const float* __restrict alive, double gain, int width, int colour,
-                                       double* __restrict max, double* __restrict may, double* __restrict maz,
-                                       double* __restrict mbx, double* __restrict mby,
-                                       double* __restrict mbz) {
-  for (int q = 0; q < step; ++q) max[q] = may[q] = maz[q] = 0.0;
-  for (int q = width; q < width + step; ++q) mbx[q] = mby[q] = mbz[q] = 0.0;
-  for (int a = step; a < width; ++a) {
-    const int b = a - step;
-    const double n = w[a] + w[b];
-    const double dx = x[a] - x[b], dy = y[a] - y[b], dz = z[a] - z[b];
-    const double mine = ((a / step) & 1) == colour;
-    const double shift = spring_shift(dx, dy, dz, n, gain, rest[a], mine * alive[a]);
-    const double share_a = n > 1.5 ? 0.5 : w[a], share_b = n > 1.5 ? 0.5 : w[b];
-    max[a] = -share_a * shift * dx, may[a] = -share_a * shift * dy, maz[a] = -share_a * shift * dz;
-    mbx[a] = share_b * shift * dx, mby[a] = share_b * shift * dy, mbz[a] = share_b * shift * dz;
-  }
-  for (int m = 0; m < width; ++m) {
-    x[m] += max[m] + mbx[m + step];
-    y[m] += may[m] + mby[m + step];
-    z[m] += maz[m] + mbz[m + step];
+                                       const float* __restrict alive, StepShares shares, int width,
+                                       int colour) {
+  // the first slot a >= step with (a / step) & 1 == colour; the colour's
+  // springs at offset j in their runs are independent of those at other offsets
+  const int first = colour == 1 ? step : 2 * step;
+  for (int j = 0; j < step; ++j) {
+    for (int a = first + j; a < width; a += 2 * step) {
+      const int b = a - step;
+      const double n = w[a] + w[b];
+      const double dx = x[a] - x[b], dy = y[a] - y[b], dz = z[a] - z[b];
+      const double shift = spring_shift(dx, dy, dz, n, shares, rest[a], alive[a]);
+      const double share_a = n > 1.5 ? 0.5 : w[a], share_b = n > 1.5 ? 0.5 : w[b];
+      x[a] -= share_a * shift * dx, y[a] -= share_a * shift * dy, z[a] -= share_a * shift * dz;
+      x[b] += share_b * shift * dx, y[b] += share_b * shift * dy, z[b] += share_b * shift * dz;
+    }
   }
 }
 
 }  // namespace
 
 void make_tethers(const ClothModel& model, XpbdWorkspace& ws) {
+  const int n = model.particle_count;
   ws.tethered_pins = model.pinned;
   std::vector<int> pins;
-  for (int i = 0; i < model.particle_count; ++i)
+  for (int i = 0; i < n; ++i)
     if (model.pinned[i]) pins.push_back(i);
-  ws.tether_start.assign(model.particle_count + 1, 0);
-  ws.tether_pin.clear();
-  ws.tether_length.clear();
+  ws.tether_count = static_cast<int>(std::min<std::size_t>(pins.size(), tether_pins_per_mass));
+  const std::size_t slots = static_cast<std::size_t>(ws.tether_count) * n;
+  // a pinned mass is its own pin, at no limit
+  ws.tether_pin.resize(slots);
+  ws.tether_length.assign(slots, std::numeric_limits<double>::infinity());
+  for (int k = 0; k < ws.tether_count; ++k)
+    for (int i = 0; i < n; ++i) ws.tether_pin[static_cast<std::size_t>(k) * n + i] = i;
   std::vector<std::pair<double, int>> nearest;
-  for (int i = 0; i < model.particle_count; ++i) {
-    ws.tether_start[i] = static_cast<int>(ws.tether_pin.size());
+  for (int i = 0; i < n; ++i) {
     if (model.pinned[i]) continue;
     nearest.clear();
     for (int p : pins) nearest.push_back({(model.rest_position[i] - model.rest_position[p]).norm(), p});
-    const std::size_t keep = std::min<std::size_t>(nearest.size(), tether_pins_per_mass);
-    std::partial_sort(nearest.begin(), nearest.begin() + keep, nearest.end());
-    for (std::size_t k = 0; k < keep; ++k) {
-      ws.tether_pin.push_back(nearest[k].second);
-      ws.tether_length.push_back(1.1 * nearest[k].first);
+    std::partial_sort(nearest.begin(), nearest.begin() + ws.tether_count, nearest.end());
+    for (int k = 0; k < ws.tether_count; ++k) {
+      ws.tether_pin[static_cast<std::size_t>(k) * n + i] = nearest[k].second;
+      ws.tether_length[static_cast<std::size_t>(k) * n + i] = 1.1 * nearest[k].first;
     }
   }
-  ws.tether_start[model.particle_count] = static_cast<int>(ws.tether_pin.size());
 }
 
 void pull_tethers(ClothState& state, const XpbdWorkspace& ws, int begin, int end) {
-  for (int i = begin; i < end; ++i) {
-    for (int k = ws.tether_start[i]; k < ws.tether_start[i + 1]; ++k) {
-      const Vec3 pin = state.get(ws.tether_pin[k]), p = state.get(i);
-      const Vec3 d = p - pin;
-      const double len2 = d.squaredNorm(), limit = ws.tether_length[k];
-      if (len2 <= limit * limit) continue;
-      state.set(i, pin + (limit / std::sqrt(len2)) * d);
+  const std::size_t n = state.position[0].size();
+  double* __restrict x = state.position[0].data();
+  double* __restrict y = state.position[1].data();
+  double* __restrict z = state.position[2].data();
+  // tether k of every mass, then k + 1: each mass meets its pins in the
+  // same order as one mass at a time would
+  for (int k = 0; k < ws.tether_count; ++k) {
+    const int* __restrict pin = ws.tether_pin.data() + k * n;
+    const double* __restrict limit = ws.tether_length.data() + k * n;
+    for (int i = begin; i < end; ++i) {
+      const double px = x[pin[i]], py = y[pin[i]], pz = z[pin[i]];
+      const double dx = x[i] - px, dy = y[i] - py, dz = z[i] - pz;
+      const double len2 = dx * dx + dy * dy + dz * dz;
+      if (len2 <= limit[i] * limit[i]) continue;
+      const double s = limit[i] / std::sqrt(len2);
+      x[i] = px + s * dx, y[i] = py + s * dy, z[i] = pz + s * dz;
     }
   }
 }
@@ -146,27 +178,29 @@ RowSpan family_rows(const ClothModel& model, int family) {
 }
 
 void sweep_family_colour(const ClothModel& model, const ConstraintGains& gains, ClothState& state, int family,
-                         int colour, int row_begin, int row_end, double* scratch) {
+                         int colour, int row_begin, int row_end) {
   const SpringFamily& fam = model.spring_families[family];
   const int width = model.num_width_points;
   const double* w = model.free_weight.data();
   const double* rest = fam.rest_length.data();
   const float* alive = state.spring_alive[family].data();
+  const float* limit_squared = fam.provot_limit_squared.data();
   double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
-  // a disabled family keeps only the limit: no compliant step (gain 0)
-  const double gain = gains.compliant[family] ? gains.gain : 0.0;
+  // a disabled family keeps only the limit: no compliant step (gain 0),
+  // and a row whose springs are all well within it stays as it is
+  const bool limit_only = !gains.compliant[family] || gains.gain == 0.0;
+  const StepShares shares = step_shares(gains.compliant[family] ? gains.gain : 0.0);
   if (fam.dy == 0) {
+    const int step = std::abs(fam.dx);
     for (int row = row_begin; row < row_end; ++row) {
-      const int start = row * width;
-      // move_a's three rows, then move_b's, each with room past the row's end
-      double* m[6];
-      for (int k = 0; k < 6; ++k) m[k] = scratch + k * (width + 2);
-      if (std::abs(fam.dx) == 1)
-        sweep_along_row<1>(x + start, y + start, z + start, w + start, rest + start, alive + start, gain,
-                           width, colour, m[0], m[1], m[2], m[3], m[4], m[5]);
+      const int a = row * width + step, b = row * width;
+      if (limit_only &&
+          all_within_limit(x + a, y + a, z + a, x + b, y + b, z + b, limit_squared + a, width - step))
+        continue;
+      if (step == 1)
+        sweep_along_row<1>(x + b, y + b, z + b, w + b, rest + b, alive + b, shares, width, colour);
       else
-        sweep_along_row<2>(x + start, y + start, z + start, w + start, rest + start, alive + start, gain,
-                           width, colour, m[0], m[1], m[2], m[3], m[4], m[5]);
+        sweep_along_row<2>(x + b, y + b, z + b, w + b, rest + b, alive + b, shares, width, colour);
     }
     return;
   }
@@ -177,17 +211,17 @@ void sweep_family_colour(const ClothModel& model, const ConstraintGains& gains, 
     if (((row / dy) & 1) != colour) continue;
     const int a = row * width + x_begin;
     const std::ptrdiff_t b = a - fam.offset;
-    sweep_across_rows(x + a, y + a, z + a, x + b, y + b, z + b, w + a, w + b, rest + a, alive + a, gain,
-                      x_end - x_begin);
+    const int len = x_end - x_begin;
+    if (limit_only && all_within_limit(x + a, y + a, z + a, x + b, y + b, z + b, limit_squared + a, len))
+      continue;
+    sweep_across_rows(x + a, y + a, z + a, x + b, y + b, z + b, w + a, w + b, rest + a, alive + a, shares, len);
   }
 }
 
-void sweep_all_families(const ClothModel& model, const ConstraintGains& gains, ClothState& state,
-                        double* scratch) {
+void sweep_all_families(const ClothModel& model, const ConstraintGains& gains, ClothState& state) {
   for (int f = 0; f < spring_family_count; ++f) {
     const RowSpan rows = family_rows(model, f);
-    for (int colour = 0; colour < 2; ++colour)
-      sweep_family_colour(model, gains, state, f, colour, rows.begin, rows.end, scratch);
+    for (int colour = 0; colour < 2; ++colour) sweep_family_colour(model, gains, state, f, colour, rows.begin, rows.end);
   }
 }
 

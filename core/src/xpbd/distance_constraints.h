@@ -20,11 +20,9 @@ struct ConstraintGains {
 ConstraintGains constraint_gains(const ClothModel& model, const SimParams& params);
 
 // Rows [row_begin, row_end) of one colour of family f: the springs whose
-// slot a lies in those rows. `scratch` holds row_scratch_size() doubles of
-// the calling thread's own (a family along rows sweeps in two phases).
+// slot a lies in those rows.
 void sweep_family_colour(const ClothModel& model, const ConstraintGains& gains, ClothState& state, int family,
-                         int colour, int row_begin, int row_end, double* scratch);
-inline int row_scratch_size(const ClothModel& model) { return 6 * (model.num_width_points + 2); }
+                         int colour, int row_begin, int row_end);
 
 // The rows a colour of family f has springs in, as [begin, end): all rows
 // with slots, for a family along rows (its colours alternate along x).
@@ -44,8 +42,7 @@ void make_tethers(const ClothModel& model, XpbdWorkspace& ws);
 void pull_tethers(ClothState& state, const XpbdWorkspace& ws, int begin, int end);
 
 // Every family, both colours, all rows, on the calling thread.
-void sweep_all_families(const ClothModel& model, const ConstraintGains& gains, ClothState& state,
-                        double* scratch);
+void sweep_all_families(const ClothModel& model, const ConstraintGains& gains, ClothState& state);
 
 }  // namespace xpbd
 CLOTHSIM_SIMD_END

@@ -94,14 +94,12 @@ void predict(const XpbdContext& c, Range r) {
 
 // Every family, colour by colour, each thread its share of the rows.
 void sweep_springs(const XpbdContext& c, StageTeam& team, const xpbd::ConstraintGains& gains) {
-  double* scratch = c.ws.xpbd.row_scratch.data() +
-                    static_cast<std::size_t>(xpbd::row_scratch_size(c.model)) * team.thread();
   for (int f = 0; f < spring_family_count; ++f) {
     const xpbd::RowSpan rows = xpbd::family_rows(c.model, f);
     const Range mine = team.share(rows.end - rows.begin);
     for (int colour = 0; colour < 2; ++colour) {
       xpbd::sweep_family_colour(c.model, gains, c.state, f, colour, rows.begin + mine.begin,
-                                rows.begin + mine.end, scratch);
+                                rows.begin + mine.end);
       team.wait();
     }
   }
@@ -129,7 +127,7 @@ void predict_stage(const XpbdContext& c, StageTeam& team) {
 // the springs as compliant constraints with the 10% limit, then the tethers to the pins
 void springs_stage(const XpbdContext& c, StageTeam& team) {
   sweep_springs(c, team, c.gains);
-  if (!c.ws.xpbd.tether_pin.empty()) {
+  if (c.ws.xpbd.tether_count > 0) {
     const Range mine = team.share(c.model.particle_count);
     xpbd::pull_tethers(c.state, c.ws.xpbd, mine.begin, mine.end);
   }
@@ -163,9 +161,7 @@ void limit_and_tear_stage(const XpbdContext& c, StageTeam& team) {
   });
 }
 
-void size_workspace(const ClothModel& model, int threads, XpbdWorkspace& ws) {
-  const std::size_t scratch = static_cast<std::size_t>(xpbd::row_scratch_size(model)) * threads;
-  if (ws.row_scratch.size() < scratch) ws.row_scratch.assign(scratch, 0.0);
+void size_workspace(const ClothModel& model, XpbdWorkspace& ws) {
   if (ws.has_neighbours.size() != static_cast<std::size_t>(model.particle_count))
     ws.built = ws.searched = false;
   if (ws.tethered_pins != model.pinned) xpbd::make_tethers(model, ws);
@@ -176,7 +172,7 @@ void size_workspace(const ClothModel& model, int threads, XpbdWorkspace& ws) {
 void xpbd_simulate_steps(const ClothModel& model, const Colliders& colliders, const SimParams& params,
                          ClothState& state, StepWorkspace& ws, int steps, const StepOptions& options) {
   const int threads = step_team_size(model, options);
-  size_workspace(model, threads, ws.xpbd);
+  size_workspace(model, ws.xpbd);
   bool rebuild = false, search = false;
   double slack = 0.0;
   const XpbdContext c{model,
