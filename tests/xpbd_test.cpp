@@ -241,7 +241,7 @@ TEST(XpbdSweeps, EachColourGivesAPlainLoopsBits) {
     start.set(
         i, start.get(i) * 1.08 + Vec3(0.003 * std::sin(i), 0.002 * std::cos(3 * i), 0.004 * std::sin(7 * i)));
   for (int i = 4 * 13; i < 7 * 13; ++i) start.set(i, model.rest_position[i]);  // rows 4-6 at rest
-  start.spring_alive[2][40] = 0.0f;  // one torn spring
+  start.spring_alive[2][40] = 0.0f;                                            // one torn spring
   const sweeps::ConstraintGains compliant = sweeps::constraint_gains(model, s.params);
   const sweeps::ConstraintGains limit_only{};
   for (const sweeps::ConstraintGains& gains : {compliant, limit_only}) {

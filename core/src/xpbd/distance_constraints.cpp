@@ -45,8 +45,8 @@ inline StepShares step_shares(double gain) { return {gain / (gain + 1.0), 2.0 * 
 // xpbd_distance(): the share of (dx, dy, dz), the spring from b to a, by
 // which its ends close in; `live` 0 for a torn spring. Two pinned ends
 // (n = 0) have shares 0 and move nothing.
-[[gnu::always_inline]] inline double spring_shift(double dx, double dy, double dz, double n, StepShares shares,
-                                                  double rest, double live) {
+[[gnu::always_inline]] inline double spring_shift(double dx, double dy, double dz, double n,
+                                                  StepShares shares, double rest, double live) {
   const double l = std::sqrt(dx * dx + dy * dy + dz * dz);
   const double g = n > 1.5 ? shares.two : shares.one;
   const double stepped = l - g * (l - rest), limit = 1.1 * rest;
@@ -214,14 +214,16 @@ void sweep_family_colour(const ClothModel& model, const ConstraintGains& gains, 
     const int len = x_end - x_begin;
     if (limit_only && all_within_limit(x + a, y + a, z + a, x + b, y + b, z + b, limit_squared + a, len))
       continue;
-    sweep_across_rows(x + a, y + a, z + a, x + b, y + b, z + b, w + a, w + b, rest + a, alive + a, shares, len);
+    sweep_across_rows(x + a, y + a, z + a, x + b, y + b, z + b, w + a, w + b, rest + a, alive + a, shares,
+                      len);
   }
 }
 
 void sweep_all_families(const ClothModel& model, const ConstraintGains& gains, ClothState& state) {
   for (int f = 0; f < spring_family_count; ++f) {
     const RowSpan rows = family_rows(model, f);
-    for (int colour = 0; colour < 2; ++colour) sweep_family_colour(model, gains, state, f, colour, rows.begin, rows.end);
+    for (int colour = 0; colour < 2; ++colour)
+      sweep_family_colour(model, gains, state, f, colour, rows.begin, rows.end);
   }
 }
 
