@@ -34,7 +34,7 @@ double peak_rss_mb() {
 nlohmann::json measure(const Row& row, int threads, int repeats, double chunk_seconds) {
   const ClothModel model = build_cloth_model(row.scene.cloth);
   ClothState state = model.initial_state();
-  StepWorkspace ws(model);
+  StepWorkspace ws(model, row.scene.params.solver);
   const StepOptions options{.threads = threads};
   const SimParams& p = row.scene.params;
   const int steps_per_second = p.frames_per_sec * p.simulation_steps;

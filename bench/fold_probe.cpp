@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   if (substeps > 0) scene.params.simulation_steps = substeps;
   const ClothModel model = build_cloth_model(scene.cloth);
   ClothState state = model.initial_state();
-  StepWorkspace ws(model);
+  StepWorkspace ws(model, scene.params.solver);
   const StepOptions options{.threads = threads};
   const int frames = static_cast<int>(seconds * scene.params.frames_per_sec + 0.5);
   const int edges = count_mesh_edges(model, state);

@@ -85,7 +85,7 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
   if (!self_collision_warning.empty())
     progress_out << "clothsim: warning: " << o.scene_path.string() << ": " << self_collision_warning << "\n";
   ClothState state = model.initial_state();
-  StepWorkspace ws(model);
+  StepWorkspace ws(model, scene.params.solver);
   const StepOptions options{.threads = o.threads};
   std::optional<ObjSequence> exporter;
   if (!o.export_dir.empty()) exporter.emplace(o.export_dir, o.export_every, o.force, model, state);

@@ -56,6 +56,26 @@ TEST(Step, SpringForceIsEqualAndOppositeAndOnlyForEnabledTypes) {
   EXPECT_EQ(s.position[0][1], 1.02);
 }
 
+// A workspace made for xpbd holds none of the verlet solver's parts; a
+// verlet step on it sizes them and gives the bits of one made for verlet.
+TEST(Step, AnXpbdWorkspaceTakesTheVerletPartsOnlyWhenAVerletStepNeedsThem) {
+  ClothSpec spec;
+  spec.num_width_points = spec.num_height_points = 12;
+  const ClothModel model = build_cloth_model(spec);
+  SimParams params;
+  StepWorkspace for_xpbd(model, Solver::xpbd), for_verlet(model);
+  EXPECT_TRUE(for_xpbd.family_force[0][0].empty());
+  EXPECT_TRUE(for_xpbd.push_count.empty());
+  EXPECT_EQ(for_verlet.push_count.size(), 144u);
+  ClothState a = model.initial_state(), b = a;
+  for (int s = 0; s < 40; ++s) {
+    step(model, {}, params, a, for_xpbd);
+    step(model, {}, params, b, for_verlet);
+  }
+  EXPECT_EQ(for_xpbd.push_count.size(), 144u);
+  for (int i = 0; i < model.particle_count; ++i) ASSERT_EQ(a.get(i), b.get(i)) << "mass " << i;
+}
+
 TEST(Step, DampingRemovesThatPercentOfTheVelocity) {
   TwoMasses t;
   t.params.ks = 0;

@@ -47,7 +47,7 @@ Simulation::Simulation(Scene scene, int threads) : scene_(std::move(scene)) {
   colliders_ = scene_.colliders;
   model_ = build_cloth_model(scene_.cloth);
   state_ = model_.initial_state();
-  workspace_ = std::make_unique<StepWorkspace>(model_);
+  workspace_ = std::make_unique<StepWorkspace>(model_, params_.solver);
   options_.threads = threads;
 }
 

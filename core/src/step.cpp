@@ -274,6 +274,7 @@ void simulate_steps(const ClothModel& model, const Colliders& colliders, const S
   const StepContext c{model, colliders, params, state, ws};
   TeamShared shared;
   if (params.solver == Solver::xpbd) return xpbd_simulate_steps(model, colliders, params, state, ws, steps, options);
+  ws.size_for_verlet(model);
   StageTeam::run(step_team_size(model, options), [&](StageTeam& team) {
     const ThreadPlan plan = plan_for(c, team);
     for (int s = 0; s < steps; ++s) {

@@ -31,7 +31,7 @@ SimSession::SimSession(const std::filesystem::path& path, std::optional<std::uin
 void SimSession::build(Scene scene, const std::filesystem::path& path) {
   scene.params.validate();
   ClothModel model = build_cloth_model(scene.cloth);
-  auto workspace = std::make_unique<StepWorkspace>(model);
+  auto workspace = std::make_unique<StepWorkspace>(model, scene.params.solver);
   // nothing above threw: commit
   scene_ = std::move(scene);
   loaded_colliders_ = scene_.colliders;

@@ -11,6 +11,7 @@ namespace clothsim {
 
 // Scratch memory of the stage, allocated once per model (a member of StepWorkspace).
 struct RobustSelfCollisionWorkspace {
+  RobustSelfCollisionWorkspace() = default;  // empty: for no model yet
   explicit RobustSelfCollisionWorkspace(const ClothModel& model);
   SpatialHash vertex_hash;  // masses by the box of their position when the stage starts
   double box = 0.0;         // m, edge of a hash box: twice the longest rest edge of a triangle

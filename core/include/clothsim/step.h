@@ -35,10 +35,16 @@ struct StepCarry {
   std::vector<std::uint8_t> bucket_touched_last_step;
 };
 
-// Scratch memory for one model, allocated once: step() allocates nothing.
-// Besides it, what steps carry to the next, and the profile they add to.
+// Scratch memory for one model, allocated once: step() allocates nothing
+// but on a solver's first step (the verlet parts, when made for xpbd; the
+// xpbd parts). Besides it, what steps carry to the next, and the profile
+// they add to.
 struct StepWorkspace {
-  explicit StepWorkspace(const ClothModel& model);
+  // With the verlet solver's parts (family forces, pushes, the hashes) for
+  // `solver` verlet; without them for xpbd, which needs about half the memory.
+  explicit StepWorkspace(const ClothModel& model, Solver solver = Solver::verlet);
+  // The verlet solver's parts, sized for the model unless they are.
+  void size_for_verlet(const ClothModel& model);
   std::array<Coords, spring_family_count> family_force;  // N, force on slot a of each family
   Coords triangle_wind_force;      // N, a third of each triangle's aerodynamic force
   Coords wind_force;               // N, on each mass: the thirds of the triangles around it
