@@ -85,7 +85,7 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
   if (!self_collision_warning.empty())
     progress_out << "clothsim: warning: " << o.scene_path.string() << ": " << self_collision_warning << "\n";
   ClothState state = model.initial_state();
-  StepWorkspace ws(model, scene.params.solver);
+  auto ws = std::make_unique<StepWorkspace>(model, scene.params.solver);
   const StepOptions options{.threads = o.threads};
   std::optional<ObjSequence> exporter;
   if (!o.export_dir.empty()) exporter.emplace(o.export_dir, o.export_every, o.force, model, state);
@@ -109,7 +109,7 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
   while (frame < total_frames) {
     for (int s = 0; s < scene.params.simulation_steps; ++s)
-      step(model, scene.colliders, scene.params, state, ws, options);
+      step(model, scene.colliders, scene.params, state, *ws, options);
     ++frame;
     instability = check_stability(model, state);
     if (instability.unstable) break;  // nothing non-finite reaches an export
@@ -140,6 +140,21 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
       // the positions' bits (state_hash), as the Python module's Simulation.state_hash
       {"state_hash", state_hash(state)},
   };
+  if (scene.params.solver == Solver::xpbd)
+    summary["xpbd"] = {{"neighbour_builds", ws->xpbd.builds},
+                       {"neighbour_searches", ws->xpbd.searches},
+                       {"neighbour_pairs", ws->xpbd.pair_i.size()}};
+  const StepProfile& prof = ws->profile;
+  summary["stage_ms_per_step"] = {
+      {"forces", 1e3 * prof.forces / std::max<double>(1, prof.steps)},
+      {"integrate", 1e3 * prof.integrate / std::max<double>(1, prof.steps)},
+      {"self_collision", 1e3 * prof.self_collision / std::max<double>(1, prof.steps)},
+      {"colliders", 1e3 * prof.colliders / std::max<double>(1, prof.steps)},
+      {"provot", 1e3 * prof.provot / std::max<double>(1, prof.steps)},
+  };
+  // the step's scratch goes before the crossing count builds its tree: the
+  // run's peak memory is the stepping's
+  ws.reset();
   // Non-finite numbers have no JSON form; an unstable run reports null there.
   if (finite) {
     summary["centroid"] = vec_json(centroid(state));
@@ -153,18 +168,6 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
     summary["unstable"] = {{"step", instability.step}, {"particle", instability.particle},
                            {"reason", instability.reason}};
   }
-  if (scene.params.solver == Solver::xpbd)
-    summary["xpbd"] = {{"neighbour_builds", ws.xpbd.builds},
-                       {"neighbour_searches", ws.xpbd.searches},
-                       {"neighbour_pairs", ws.xpbd.pair_i.size()}};
-  const StepProfile& prof = ws.profile;
-  summary["stage_ms_per_step"] = {
-      {"forces", 1e3 * prof.forces / std::max<double>(1, prof.steps)},
-      {"integrate", 1e3 * prof.integrate / std::max<double>(1, prof.steps)},
-      {"self_collision", 1e3 * prof.self_collision / std::max<double>(1, prof.steps)},
-      {"colliders", 1e3 * prof.colliders / std::max<double>(1, prof.steps)},
-      {"provot", 1e3 * prof.provot / std::max<double>(1, prof.steps)},
-  };
   const std::string text = summary.dump(2);
   out << text << "\n";
   if (!o.summary_path.empty()) write_file_atomically(o.summary_path, text + "\n");

@@ -140,10 +140,10 @@ TEST(XpbdNeighbours, TheListHoldsEveryNearPairInOrderForAnyThreadCount) {
     xpbd::gather_pairs(ws, threads);
     for (int t = 0; t < threads; ++t) {
       const Range r = share_of(model.particle_count, t, threads);
-      xpbd::order_pairs(model, rule, ws, r.begin, r.end);
+      xpbd::order_pairs(ws, r.begin, r.end);
     }
     xpbd::finish_search(ws);
-    xpbd::select_pairs(state, rule, ws);
+    xpbd::select_pairs(model, state, rule, ws);
     ASSERT_EQ(ws.pair_i.size(), expected.size()) << threads << " threads";
     for (std::size_t k = 0; k < expected.size(); ++k) {
       const auto [i, j] = expected[k];
@@ -177,11 +177,11 @@ TEST(XpbdNeighbours, ListsFromASearchWithSlackAreTheListsOfANewSearch) {
     state.set(i, state.get(i) + 0.25 / std::sqrt(3.0) * rule.slack *
                                     Vec3(std::sin(5.1 * i), std::cos(3.7 * i), std::sin(2.3 * i + 2)));
   ASSERT_TRUE(xpbd::candidates_still_valid(model, state, rule, reused));
-  xpbd::select_pairs(state, rule, reused);
+  xpbd::select_pairs(model, state, rule, reused);
   XpbdWorkspace fresh;
   xpbd::build_neighbours(model, state, rule, fresh);
   ASSERT_GT(fresh.pair_i.size(), 500u);
-  EXPECT_LT(fresh.pair_i.size(), reused.candidate_i.size());
+  EXPECT_LT(fresh.pair_i.size(), reused.candidate_j.size());
   EXPECT_EQ(reused.pair_i, fresh.pair_i);
   EXPECT_EQ(reused.pair_j, fresh.pair_j);
   EXPECT_EQ(reused.pair_distance, fresh.pair_distance);

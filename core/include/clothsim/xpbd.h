@@ -57,9 +57,9 @@ struct XpbdWorkspace {
   // the pairs the last grid search found, within distance + margin +
   // candidate_slack of each other at candidates_at, in the list's order:
   // while no two masses have closed in by more than the slack since, every
-  // list is made from them
-  std::vector<int> candidate_i, candidate_j;
-  std::vector<double> candidate_distance;
+  // list is made from them. Mass i's are (i, candidate_j[k]) for k in
+  // [pair_start[i], pair_start[i + 1]).
+  std::vector<int> candidate_j;
   Coords candidates_at;
   double candidate_slack = 0.0;
   // what the candidates depend on besides the positions
@@ -80,8 +80,8 @@ struct XpbdWorkspace {
   std::vector<std::uint32_t> cell_start, cell_entries;  // per cell: first entry; per entry: the mass
   std::vector<int> entry_column, entry_row;             // per entry: the mass's place in the grid
   Coords entry_position;
-  // each thread's pairs (i << 32 | j) found in a build, and where each i's
-  // pairs start in the list (and a cursor for filling it)
+  // each thread's pairs (i << 32 | j) found in a search, and where each
+  // i's candidates start (and a cursor for filling them)
   std::vector<std::vector<std::uint64_t>> thread_pairs;
   std::vector<std::size_t> pair_start, pair_fill;
   // tethers (long-range attachments): mass i's k-th pin tether_pin[k n + i]

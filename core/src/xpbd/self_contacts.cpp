@@ -249,9 +249,7 @@ void gather_pairs(XpbdWorkspace& ws, int threads) {
   const std::size_t n = ws.has_neighbours.size();
   std::size_t total = 0;
   for (int t = 0; t < threads; ++t) total += ws.thread_pairs[t].size();
-  ws.candidate_i.resize(total);
   ws.candidate_j.resize(total);
-  ws.candidate_distance.resize(total);
   // a counting sort by i: each i's pairs counted, the running sums (where
   // each i's pairs end), then each pair placed just below its i's end,
   // which leaves pair_start[i] at i's first pair
@@ -263,17 +261,15 @@ void gather_pairs(XpbdWorkspace& ws, int threads) {
   for (int t = 0; t < threads; ++t)
     for (std::uint64_t key : ws.thread_pairs[t]) {
       const auto i = static_cast<std::size_t>(key >> 32);
-      const std::size_t at = ws.pair_fill[i]++;
-      ws.candidate_i[at] = static_cast<int>(i);
-      ws.candidate_j[at] = static_cast<int>(key & 0xffffffffu);
+      ws.candidate_j[ws.pair_fill[i]++] = static_cast<int>(key & 0xffffffffu);
     }
 }
 
-void order_pairs(const ClothModel& model, const XpbdContactRule& rule, XpbdWorkspace& ws, int begin, int end) {
+void order_pairs(XpbdWorkspace& ws, int begin, int end) {
   // each i's pairs by j: the candidates in (i, j) order, whatever the threads found first
+  int* j = ws.candidate_j.data();
   for (int i = begin; i < end; ++i) {
     const std::size_t first = ws.pair_start[i], last = ws.pair_start[i + 1];
-    int* j = ws.candidate_j.data();
     if (last - first > 32) {
       std::sort(j + first, j + last);
     } else {  // a mass has a few candidates: an insertion sort, without std::sort's set-up
@@ -284,12 +280,6 @@ void order_pairs(const ClothModel& model, const XpbdContactRule& rule, XpbdWorks
         j[m] = v;
       }
     }
-    for (std::size_t k = first; k < last; ++k) {
-      // the square root only where it can be below the distance (most pairs are farther apart at rest)
-      const Vec3 apart = model.rest_position[i] - model.rest_position[ws.candidate_j[k]];
-      const bool far = apart.squaredNorm() > (1.0 + 1e-9) * (rule.distance * rule.distance);
-      ws.candidate_distance[k] = far ? rule.distance : std::min(rule.distance, apart.norm());
-    }
   }
 }
 
@@ -298,22 +288,29 @@ void finish_search(XpbdWorkspace& ws) {
   ++ws.searches;
 }
 
-void select_pairs(const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws) {
+void select_pairs(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws) {
   const double reach = rule.distance + rule.margin, reach2 = reach * reach;
   const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
   ws.pair_i.clear();
   ws.pair_j.clear();
   ws.pair_distance.clear();
   std::fill(ws.has_neighbours.begin(), ws.has_neighbours.end(), 0);
-  // the search's own test, (x_i - x_j)^2 being (x_j - x_i)^2 to the bit
-  for (std::size_t k = 0; k < ws.candidate_i.size(); ++k) {
-    const int i = ws.candidate_i[k], j = ws.candidate_j[k];
-    const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
-    if (!(dx * dx + dy * dy + dz * dz < reach2)) continue;
-    ws.pair_i.push_back(i);
-    ws.pair_j.push_back(j);
-    ws.pair_distance.push_back(ws.candidate_distance[k]);
-    ws.has_neighbours[i] = ws.has_neighbours[j] = 1;
+  const int n = model.particle_count;
+  for (int i = 0; i < n; ++i) {
+    for (std::size_t k = ws.pair_start[i]; k < ws.pair_start[i + 1]; ++k) {
+      // the search's own test, (x_i - x_j)^2 being (x_j - x_i)^2 to the bit
+      const int j = ws.candidate_j[k];
+      const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+      if (!(dx * dx + dy * dy + dz * dz < reach2)) continue;
+      // the contact distance; the square root only where it can be below the
+      // rule's (most pairs are farther apart at rest)
+      const Vec3 apart = model.rest_position[i] - model.rest_position[j];
+      const bool far = apart.squaredNorm() > (1.0 + 1e-9) * (rule.distance * rule.distance);
+      ws.pair_i.push_back(i);
+      ws.pair_j.push_back(j);
+      ws.pair_distance.push_back(far ? rule.distance : std::min(rule.distance, apart.norm()));
+      ws.has_neighbours[i] = ws.has_neighbours[j] = 1;
+    }
   }
   ws.built_at = state.position;
   ws.built = true;
@@ -325,9 +322,9 @@ void build_neighbours(const ClothModel& model, const ClothState& state, const Xp
   sort_into_cells(model, state, rule, slack, ws, 1);
   find_pairs(model, state, rule, ws, 0, 0, model.particle_count);
   gather_pairs(ws, 1);
-  order_pairs(model, rule, ws, 0, model.particle_count);
+  order_pairs(ws, 0, model.particle_count);
   finish_search(ws);
-  select_pairs(state, rule, ws);
+  select_pairs(model, state, rule, ws);
 }
 
 void project_contacts(const ClothModel& model, ClothState& state, const XpbdWorkspace& ws, double friction) {

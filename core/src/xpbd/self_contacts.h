@@ -46,15 +46,15 @@ void find_pairs(const ClothModel& model, const ClothState& state, const XpbdCont
 // 3 (one thread): every thread's pairs into the candidates, grouped by i.
 void gather_pairs(XpbdWorkspace& ws, int threads);
 // 4 (each thread its share of the masses): the candidates of i in [begin,
-// end) ordered by j, with their contact distances.
-void order_pairs(const ClothModel& model, const XpbdContactRule& rule, XpbdWorkspace& ws, int begin, int end);
+// end) ordered by j.
+void order_pairs(XpbdWorkspace& ws, int begin, int end);
 // 5 (one thread): the candidates marked searched.
 void finish_search(XpbdWorkspace& ws);
 
 // The list at `state` (one thread): the candidates within distance + margin
 // now, in their order; has_neighbours; built_at. With valid candidates
 // (candidates_still_valid) it is the list a search at `state` finds.
-void select_pairs(const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws);
+void select_pairs(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws);
 
 // Every listed pair's contact in list order; state.last_position holds the
 // positions at the substep's start, for friction.

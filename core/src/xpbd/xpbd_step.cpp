@@ -52,10 +52,10 @@ void make_neighbour_list(const XpbdContext& c, StageTeam& team, bool frame_start
     const Range mine = team.share(c.model.particle_count);
     contacts::find_pairs(c.model, c.state, c.rule, xws, team.thread(), mine.begin, mine.end);
     team.serial([&] { contacts::gather_pairs(xws, team.size()); });
-    contacts::order_pairs(c.model, c.rule, xws, mine.begin, mine.end);
+    contacts::order_pairs(xws, mine.begin, mine.end);
     team.serial([&] { contacts::finish_search(xws); });
   }
-  team.serial([&] { contacts::select_pairs(c.state, c.rule, xws); });
+  team.serial([&] { contacts::select_pairs(c.model, c.state, c.rule, xws); });
 }
 
 // Damped Verlet under gravity and wind alone over masses r, into
