@@ -132,18 +132,27 @@ TEST(XpbdNeighbours, TheListHoldsEveryNearPairInOrderForAnyThreadCount) {
   ASSERT_GT(expected.size(), 500u);
   for (int threads = 1; threads <= 3; ++threads) {
     XpbdWorkspace ws;
-    xpbd::sort_into_cells(model, state, rule, 0.0, ws, threads);
+    xpbd::place_cells(model, state, rule, 0.0, ws, threads);
     for (int t = 0; t < threads; ++t) {
       const Range r = share_of(model.particle_count, t, threads);
-      xpbd::find_pairs(model, state, rule, ws, t, r.begin, r.end);
+      xpbd::find_cells(state, ws, r.begin, r.end);
     }
+    xpbd::sort_by_cell(model, state, ws);
+    // chunks of 7 masses to the threads in a jumbled order, as a team's
+    // free threads take them
+    for (int chunk = 0, begin = 0; begin < model.particle_count; ++chunk, begin += 7)
+      xpbd::find_pairs(model, state, rule, ws, (chunk * chunk + 1) % threads, begin,
+                       std::min(model.particle_count, begin + 7));
     xpbd::gather_pairs(ws, threads);
     for (int t = 0; t < threads; ++t) {
-      const Range r = share_of(model.particle_count, t, threads);
+      const Range r = xpbd::selection_share(ws, t, threads);
       xpbd::order_pairs(ws, r.begin, r.end);
     }
     xpbd::finish_search(ws);
-    xpbd::select_pairs(model, state, rule, ws);
+    ws.thread_selected.resize(threads);
+    for (int t = threads - 1; t >= 0; --t)
+      xpbd::select_share(model, state, rule, ws, t, xpbd::selection_share(ws, t, threads));
+    xpbd::join_selections(state, ws, threads);
     ASSERT_EQ(ws.pair_i.size(), expected.size()) << threads << " threads";
     for (std::size_t k = 0; k < expected.size(); ++k) {
       const auto [i, j] = expected[k];

@@ -84,6 +84,12 @@ struct XpbdWorkspace {
   // i's candidates start (and a cursor for filling them)
   std::vector<std::vector<std::uint64_t>> thread_pairs;
   std::vector<std::size_t> pair_start, pair_fill;
+  // each thread's part of a list being made: pairs of its masses (in order)
+  struct Selection {
+    std::vector<int> i, j;
+    std::vector<double> distance;
+  };
+  std::vector<Selection> thread_selected;
   // tethers (long-range attachments): mass i's k-th pin tether_pin[k n + i]
   // and its length tether_length[k n + i], k < tether_count (every mass
   // has as many; a pinned mass is its own pin at an infinite length); made

@@ -151,14 +151,12 @@ double search_slack(const ClothState& state, const XpbdWorkspace& ws, const Xpbd
   return ws.built && moved_less_than(state, ws.built_at, rule.slack) ? rule.slack : 0.0;
 }
 
-void sort_into_cells(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
-                     double slack, XpbdWorkspace& ws, int threads) {
+void place_cells(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, double slack,
+                 XpbdWorkspace& ws, int threads) {
   const int n = model.particle_count;
   ws.candidate_slack = slack;
   ws.candidate_basis = search_basis(model, rule);
   place_grid(state, rule.distance + rule.margin + slack, ws);
-  const std::uint32_t cells = ws.grid_cells[0] * ws.grid_cells[1] * ws.grid_cells[2];
-  ws.cell_start.assign(cells + 1, 0);
   ws.cell_entries.resize(n);
   ws.entry_column.resize(n);
   ws.entry_row.resize(n);
@@ -170,14 +168,23 @@ void sort_into_cells(const ClothModel& model, const ClothState& state, const Xpb
     ws.candidates_at[axis].resize(n);
   }
   if (ws.thread_pairs.size() < static_cast<std::size_t>(threads)) ws.thread_pairs.resize(threads);
+  for (int t = 0; t < threads; ++t) ws.thread_pairs[t].clear();
+}
+
+void find_cells(const ClothState& state, XpbdWorkspace& ws, int begin, int end) {
+  const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
+  for (int i = begin; i < end; ++i) ws.mass_cell[i] = cell_of(ws, x[i], y[i], z[i]);
+}
+
+void sort_by_cell(const ClothModel& model, const ClothState& state, XpbdWorkspace& ws) {
+  const int n = model.particle_count;
+  const std::uint32_t cells = ws.grid_cells[0] * ws.grid_cells[1] * ws.grid_cells[2];
   const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
   // counting sort of the masses by cell: counts, their running sums (each
   // cell's end), then each mass placed just below its cell's end, which
   // leaves cell_start[c] at cell c's start and a cell's masses by index
-  for (int i = 0; i < n; ++i) {
-    ws.mass_cell[i] = cell_of(ws, x[i], y[i], z[i]);
-    ++ws.cell_start[ws.mass_cell[i]];
-  }
+  ws.cell_start.assign(cells + 1, 0);
+  for (int i = 0; i < n; ++i) ++ws.cell_start[ws.mass_cell[i]];
   for (std::uint32_t c = 1; c <= cells; ++c) ws.cell_start[c] += ws.cell_start[c - 1];
   for (int i = n - 1; i >= 0; --i) {
     const std::uint32_t slot = --ws.cell_start[ws.mass_cell[i]];
@@ -191,6 +198,13 @@ void sort_into_cells(const ClothModel& model, const ClothState& state, const Xpb
   }
 }
 
+void sort_into_cells(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
+                     double slack, XpbdWorkspace& ws) {
+  place_cells(model, state, rule, slack, ws, 1);
+  find_cells(state, ws, 0, model.particle_count);
+  sort_by_cell(model, state, ws);
+}
+
 void find_pairs(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws,
                 int thread, int begin, int end) {
   const double reach = rule.distance + rule.margin + ws.candidate_slack, reach2 = reach * reach;
@@ -198,8 +212,10 @@ void find_pairs(const ClothModel& model, const ClothState& state, const XpbdCont
   const std::uint32_t nx = ws.grid_cells[0], ny = ws.grid_cells[1], nz = ws.grid_cells[2];
   const double *ex = ws.entry_position[0].data(), *ey = ws.entry_position[1].data(),
                *ez = ws.entry_position[2].data();
-  std::vector<std::uint64_t>& out = ws.thread_pairs[thread];
-  out.clear();
+  // a vector of this thread's own while it grows: the threads' vectors sit
+  // side by side, and growing one in place writes a line the others write too
+  std::vector<std::uint64_t> out;
+  out.swap(ws.thread_pairs[thread]);
   for (int i = begin; i < end; ++i) {
     const std::uint32_t cell = ws.mass_cell[i], cz = cell % nz, cy = cell / nz % ny, cx = cell / nz / ny;
     const double xi = state.position[0][i], yi = state.position[1][i], zi = state.position[2][i];
@@ -243,6 +259,7 @@ void find_pairs(const ClothModel& model, const ClothState& state, const XpbdCont
     }
     for (int axis = 0; axis < 3; ++axis) ws.candidates_at[axis][i] = state.position[axis][i];
   }
+  out.swap(ws.thread_pairs[thread]);
 }
 
 void gather_pairs(XpbdWorkspace& ws, int threads) {
@@ -288,15 +305,29 @@ void finish_search(XpbdWorkspace& ws) {
   ++ws.searches;
 }
 
-void select_pairs(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws) {
+Range selection_share(const XpbdWorkspace& ws, int thread, int threads) {
+  // cut where the candidates before reach the thread's share of them
+  const std::size_t n = ws.pair_start.size() - 1, total = ws.pair_start[n];
+  const auto cut = [&](int t) {
+    if (t >= threads) return static_cast<int>(n);
+    const std::size_t want = total / threads * t;
+    return static_cast<int>(std::lower_bound(ws.pair_start.begin(), ws.pair_start.end() - 1, want) -
+                            ws.pair_start.begin());
+  };
+  return {cut(thread), cut(thread + 1)};
+}
+
+void select_share(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws,
+                  int thread, Range masses) {
   const double reach = rule.distance + rule.margin, reach2 = reach * reach;
   const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
-  ws.pair_i.clear();
-  ws.pair_j.clear();
-  ws.pair_distance.clear();
-  std::fill(ws.has_neighbours.begin(), ws.has_neighbours.end(), 0);
-  const int n = model.particle_count;
-  for (int i = 0; i < n; ++i) {
+  // this thread's own while it grows (as in find_pairs)
+  XpbdWorkspace::Selection out;
+  std::swap(out, ws.thread_selected[thread]);
+  out.i.clear();
+  out.j.clear();
+  out.distance.clear();
+  for (int i = masses.begin; i < masses.end; ++i) {
     for (std::size_t k = ws.pair_start[i]; k < ws.pair_start[i + 1]; ++k) {
       // the search's own test, (x_i - x_j)^2 being (x_j - x_i)^2 to the bit
       const int j = ws.candidate_j[k];
@@ -306,20 +337,40 @@ void select_pairs(const ClothModel& model, const ClothState& state, const XpbdCo
       // rule's (most pairs are farther apart at rest)
       const Vec3 apart = model.rest_position[i] - model.rest_position[j];
       const bool far = apart.squaredNorm() > (1.0 + 1e-9) * (rule.distance * rule.distance);
-      ws.pair_i.push_back(i);
-      ws.pair_j.push_back(j);
-      ws.pair_distance.push_back(far ? rule.distance : std::min(rule.distance, apart.norm()));
-      ws.has_neighbours[i] = ws.has_neighbours[j] = 1;
+      out.i.push_back(i);
+      out.j.push_back(j);
+      out.distance.push_back(far ? rule.distance : std::min(rule.distance, apart.norm()));
     }
   }
+  std::swap(out, ws.thread_selected[thread]);
+}
+
+void join_selections(const ClothState& state, XpbdWorkspace& ws, int threads) {
+  ws.pair_i.clear();
+  ws.pair_j.clear();
+  ws.pair_distance.clear();
+  for (int t = 0; t < threads; ++t) {
+    const XpbdWorkspace::Selection& part = ws.thread_selected[t];
+    ws.pair_i.insert(ws.pair_i.end(), part.i.begin(), part.i.end());
+    ws.pair_j.insert(ws.pair_j.end(), part.j.begin(), part.j.end());
+    ws.pair_distance.insert(ws.pair_distance.end(), part.distance.begin(), part.distance.end());
+  }
+  std::fill(ws.has_neighbours.begin(), ws.has_neighbours.end(), 0);
+  for (std::size_t k = 0; k < ws.pair_i.size(); ++k) ws.has_neighbours[ws.pair_i[k]] = ws.has_neighbours[ws.pair_j[k]] = 1;
   ws.built_at = state.position;
   ws.built = true;
   ++ws.builds;
 }
 
+void select_pairs(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws) {
+  if (ws.thread_selected.empty()) ws.thread_selected.resize(1);
+  select_share(model, state, rule, ws, 0, {0, model.particle_count});
+  join_selections(state, ws, 1);
+}
+
 void build_neighbours(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
                       XpbdWorkspace& ws, double slack) {
-  sort_into_cells(model, state, rule, slack, ws, 1);
+  sort_into_cells(model, state, rule, slack, ws);
   find_pairs(model, state, rule, ws, 0, 0, model.particle_count);
   gather_pairs(ws, 1);
   order_pairs(ws, 0, model.particle_count);

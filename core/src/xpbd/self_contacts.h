@@ -4,6 +4,7 @@
 // contacts of those pairs projected in list order (Gauss-Seidel).
 #include "clothsim/cloth_model.h"
 #include "clothsim/cloth_state.h"
+#include "clothsim/stage_team.h"
 #include "clothsim/xpbd.h"
 
 namespace clothsim::xpbd {
@@ -36,11 +37,19 @@ void build_neighbours(const ClothModel& model, const ClothState& state, const Xp
 // rule.margin + slack, except grid neighbours (a spring's length apart at
 // most, one row or column away), each with its contact distance,
 // min(rule.distance, the pair's rest distance), in (i, j) order.
-// 1 (one thread): the masses sorted into cells of the grid, scratch sized for `threads`.
+// 1 (one thread): the grid placed around the cloth, scratch sized for `threads`;
+void place_cells(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, double slack,
+                 XpbdWorkspace& ws, int threads);
+// (each thread its share of the masses) the cells of masses [begin, end);
+void find_cells(const ClothState& state, XpbdWorkspace& ws, int begin, int end);
+// (one thread) the masses sorted by cell.
+void sort_by_cell(const ClothModel& model, const ClothState& state, XpbdWorkspace& ws);
+// The three on one thread.
 void sort_into_cells(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
-                     double slack, XpbdWorkspace& ws, int threads);
-// 2 (each thread its share of the masses): the pairs found from masses
-// [begin, end), each pair once, into the thread's own buffer; their candidates_at.
+                     double slack, XpbdWorkspace& ws);
+// 2 (each thread masses of its own, in any shares): the pairs found from
+// masses [begin, end), each pair once, added to the thread's own buffer;
+// their candidates_at.
 void find_pairs(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws,
                 int thread, int begin, int end);
 // 3 (one thread): every thread's pairs into the candidates, grouped by i.
@@ -52,9 +61,17 @@ void order_pairs(XpbdWorkspace& ws, int begin, int end);
 void finish_search(XpbdWorkspace& ws);
 
 // The list at `state` (one thread): the candidates within distance + margin
-// now, in their order; has_neighbours; built_at. With valid candidates
-// (candidates_still_valid) it is the list a search at `state` finds.
+// now, in their order, with their contact distances; has_neighbours;
+// built_at. With valid candidates (candidates_still_valid) it is the list a
+// search at `state` finds.
 void select_pairs(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws);
+// The same by a team of `threads`: each thread its share of the masses
+// (selection_share: as many candidates each), into its own part
+// (select_share), then the parts joined in order on one thread (join_selections).
+Range selection_share(const XpbdWorkspace& ws, int thread, int threads);
+void select_share(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws,
+                  int thread, Range masses);
+void join_selections(const ClothState& state, XpbdWorkspace& ws, int threads);
 
 // Every listed pair's contact in list order; state.last_position holds the
 // positions at the substep's start, for friction.

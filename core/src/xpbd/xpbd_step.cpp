@@ -5,6 +5,7 @@
 #include "xpbd_step.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "../step_formulas.h"
@@ -34,6 +35,7 @@ struct XpbdContext {
   bool& rebuild;  // the self-contact stage's decisions, shared by the team
   bool& search;
   double& slack;
+  std::atomic<int>& next_chunk;  // the search's next chunk of masses
 };
 
 // The neighbour list at the state's positions, made from the candidates
@@ -43,19 +45,32 @@ struct XpbdContext {
 // (search_slack), one mid-frame does not.
 void make_neighbour_list(const XpbdContext& c, StageTeam& team, bool frame_start) {
   XpbdWorkspace& xws = c.ws.xpbd;
+  const int n = c.model.particle_count;
   team.serial([&] {
     c.search = !contacts::candidates_still_valid(c.model, c.state, c.rule, xws);
     c.slack = c.search && frame_start ? contacts::search_slack(c.state, xws, c.rule) : 0.0;
+    if (xws.thread_selected.size() < static_cast<std::size_t>(team.size())) xws.thread_selected.resize(team.size());
+    c.next_chunk = 0;
   });
   if (c.search) {
-    team.serial([&] { contacts::sort_into_cells(c.model, c.state, c.rule, c.slack, xws, team.size()); });
-    const Range mine = team.share(c.model.particle_count);
-    contacts::find_pairs(c.model, c.state, c.rule, xws, team.thread(), mine.begin, mine.end);
+    team.serial([&] { contacts::place_cells(c.model, c.state, c.rule, c.slack, xws, team.size()); });
+    const Range mine = team.share(n);
+    contacts::find_cells(c.state, xws, mine.begin, mine.end);
+    team.serial([&] { contacts::sort_by_cell(c.model, c.state, xws); });
+    // masses in chunks to whichever thread is free: a folded part has many
+    // more near masses than a flat one, and the pairs come out in (i, j)
+    // order whoever found them
+    constexpr int chunk = 256;
+    for (int begin; (begin = chunk * c.next_chunk.fetch_add(1, std::memory_order_relaxed)) < n;)
+      contacts::find_pairs(c.model, c.state, c.rule, xws, team.thread(), begin, std::min(n, begin + chunk));
     team.serial([&] { contacts::gather_pairs(xws, team.size()); });
-    contacts::order_pairs(xws, mine.begin, mine.end);
+    const Range ordered = contacts::selection_share(xws, team.thread(), team.size());
+    contacts::order_pairs(xws, ordered.begin, ordered.end);
     team.serial([&] { contacts::finish_search(xws); });
   }
-  team.serial([&] { contacts::select_pairs(c.model, c.state, c.rule, xws); });
+  contacts::select_share(c.model, c.state, c.rule, xws, team.thread(),
+                         contacts::selection_share(xws, team.thread(), team.size()));
+  team.serial([&] { contacts::join_selections(c.state, xws, team.size()); });
 }
 
 // Damped Verlet under gravity and wind alone over masses r, into
@@ -175,6 +190,7 @@ void xpbd_simulate_steps(const ClothModel& model, const Colliders& colliders, co
   size_workspace(model, ws.xpbd);
   bool rebuild = false, search = false;
   double slack = 0.0;
+  std::atomic<int> next_chunk{0};
   const XpbdContext c{model,
                       colliders,
                       params,
@@ -186,7 +202,8 @@ void xpbd_simulate_steps(const ClothModel& model, const Colliders& colliders, co
                       params.self_collision != SelfCollisionMode::off,
                       rebuild,
                       search,
-                      slack};
+                      slack,
+                      next_chunk};
   StageTeam::run(threads, [&](StageTeam& team) {
     for (int s = 0; s < steps; ++s) {
       predict_stage(c, team);
