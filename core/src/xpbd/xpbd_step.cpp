@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "../step_formulas.h"
+#include "../verlet_kernels.h"
 #include "clothsim/stage_team.h"
 #include "clothsim/tearing.h"
 #include "distance_constraints.h"
@@ -159,10 +160,12 @@ void self_contact_stage(const XpbdContext& c, StageTeam& team) {
                  [&] { contacts::project_contacts(c.model, c.state, c.ws.xpbd, c.params.self_friction); });
 }
 
-// out of the colliders, at their poses over the substep
+// out of the colliders, at their poses over the substep, each thread its
+// share of the masses (a mass's push reads no other mass)
 void colliders_stage(const XpbdContext& c, StageTeam& team) {
-  team.end_stage(c.ws.profile.colliders,
-                 [&] { collide_objects(c.model, c.colliders, c.state, c.ws, c.params.dt()); });
+  verlet_solver::collide_range(c.model, c.colliders, c.state, c.state.time, c.state.time + c.params.dt(),
+                               team.share(c.model.particle_count));
+  team.end_stage(c.ws.profile.colliders);
 }
 
 // the 10% limit once more (what the pushes out stretched), tearing, the clock
