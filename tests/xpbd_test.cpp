@@ -363,16 +363,20 @@ TEST(XpbdSolver, SphereDrapeMatchesTheVerletCentroidAndStaysOutside) {
         << "mass " << i;
 }
 
-// The seed's own fold: no edge through a triangle in any frame of 2 s.
+// The seed's own fold: no edge through a triangle in any frame of 2 s, and
+// no spring past 1.12 of its rest length in any (the limit sweeps again
+// where the contacts left one more than 1% past it; one sweep let 1.128 through).
 TEST(XpbdSolver, SelfCollisionSceneNeverPassesThroughItself) {
   Sim run(as_xpbd(shipped_scene("selfCollision.json")));
   int worst = 0;
+  double stretch = 0.0;
   for (int frame = 0; frame < 180; ++frame) {
     run.frames(1);
     worst = std::max(worst, count_edges_through_triangles(run.model, run.state));
+    stretch = std::max(stretch, max_stretch(run.model, run.state));
   }
   EXPECT_EQ(worst, 0);
-  EXPECT_LE(max_stretch(run.model, run.state), 1.12);
+  EXPECT_LE(stretch, 1.12);
   // it did fold: the cloth lies low, in layers closer than its height
   EXPECT_LT(centroid(run.state).y(), 0.2);
 }

@@ -54,20 +54,24 @@ inline StepShares step_shares(double gain) { return {gain / (gain + 1.0), 2.0 * 
   return l > 0.0 ? live * (l - target) / l : 0.0;
 }
 
-// Whether a limit-only sweep (gain 0) may leave springs [0, len) as they
-// are: every one shorter than 0.99999 of its limit, where the projection
-// moves nothing (its length is within the limit), so the bits are those of
-// projecting them. A cheap pass: no square root, no division.
-[[gnu::noinline]] bool all_within_limit(const double* __restrict ax, const double* __restrict ay,
-                                        const double* __restrict az, const double* __restrict bx,
-                                        const double* __restrict by, const double* __restrict bz,
-                                        const float* __restrict limit_squared, int len) {
-  int over = 0;
+// How far past their limits springs [0, len) are, for a limit-only sweep
+// (gain 0): 0 where every one's squared length is below 0.99999 of its
+// squared limit, so the projection would move nothing (each length is
+// within its limit) and leaving them gives the bits of projecting them; 2
+// where one is more than 1% past; else 1. A cheap pass: no square root,
+// no division.
+[[gnu::noinline]] int past_limit(const double* __restrict ax, const double* __restrict ay,
+                                 const double* __restrict az, const double* __restrict bx,
+                                 const double* __restrict by, const double* __restrict bz,
+                                 const float* __restrict limit_squared, int len) {
+  int over = 0, far = 0;
   for (int q = 0; q < len; ++q) {
     const double dx = ax[q] - bx[q], dy = ay[q] - by[q], dz = az[q] - bz[q];
-    over += !(dx * dx + dy * dy + dz * dz < 0.99999 * limit_squared[q]);
+    const double l2 = dx * dx + dy * dy + dz * dz;
+    over += !(l2 < 0.99999 * limit_squared[q]);
+    far += !(l2 <= 1.01 * 1.01 * limit_squared[q]);
   }
-  return over == 0;
+  return far > 0 ? 2 : over > 0 ? 1 : 0;
 }
 
 // The springs of one colour in slots [begin, end) of a row, whose ends b =
@@ -177,8 +181,8 @@ RowSpan family_rows(const ClothModel& model, int family) {
   return {std::abs(fam.dy), model.num_height_points};
 }
 
-void sweep_family_colour(const ClothModel& model, const ConstraintGains& gains, ClothState& state, int family,
-                         int colour, int row_begin, int row_end) {
+int sweep_family_colour(const ClothModel& model, const ConstraintGains& gains, ClothState& state, int family,
+                        int colour, int row_begin, int row_end) {
   const SpringFamily& fam = model.spring_families[family];
   const int width = model.num_width_points;
   const double* w = model.free_weight.data();
@@ -190,19 +194,22 @@ void sweep_family_colour(const ClothModel& model, const ConstraintGains& gains, 
   // and a row whose springs are all well within it stays as it is
   const bool limit_only = !gains.compliant[family] || gains.gain == 0.0;
   const StepShares shares = step_shares(gains.compliant[family] ? gains.gain : 0.0);
+  int far_past = 0;
   if (fam.dy == 0) {
     const int step = std::abs(fam.dx);
     for (int row = row_begin; row < row_end; ++row) {
       const int a = row * width + step, b = row * width;
-      if (limit_only &&
-          all_within_limit(x + a, y + a, z + a, x + b, y + b, z + b, limit_squared + a, width - step))
-        continue;
+      if (limit_only) {
+        const int past = past_limit(x + a, y + a, z + a, x + b, y + b, z + b, limit_squared + a, width - step);
+        if (past == 0) continue;
+        far_past += past == 2;
+      }
       if (step == 1)
         sweep_along_row<1>(x + b, y + b, z + b, w + b, rest + b, alive + b, shares, width, colour);
       else
         sweep_along_row<2>(x + b, y + b, z + b, w + b, rest + b, alive + b, shares, width, colour);
     }
-    return;
+    return far_past;
   }
   // colour: the parity of the row counted in steps of |dy|
   const int dy = std::abs(fam.dy);
@@ -212,11 +219,15 @@ void sweep_family_colour(const ClothModel& model, const ConstraintGains& gains, 
     const int a = row * width + x_begin;
     const std::ptrdiff_t b = a - fam.offset;
     const int len = x_end - x_begin;
-    if (limit_only && all_within_limit(x + a, y + a, z + a, x + b, y + b, z + b, limit_squared + a, len))
-      continue;
+    if (limit_only) {
+      const int past = past_limit(x + a, y + a, z + a, x + b, y + b, z + b, limit_squared + a, len);
+      if (past == 0) continue;
+      far_past += past == 2;
+    }
     sweep_across_rows(x + a, y + a, z + a, x + b, y + b, z + b, w + a, w + b, rest + a, alive + a, shares,
                       len);
   }
+  return far_past;
 }
 
 void sweep_all_families(const ClothModel& model, const ConstraintGains& gains, ClothState& state) {

@@ -20,9 +20,11 @@ struct ConstraintGains {
 ConstraintGains constraint_gains(const ClothModel& model, const SimParams& params);
 
 // Rows [row_begin, row_end) of one colour of family f: the springs whose
-// slot a lies in those rows.
-void sweep_family_colour(const ClothModel& model, const ConstraintGains& gains, ClothState& state, int family,
-                         int colour, int row_begin, int row_end);
+// slot a lies in those rows. A limit-only sweep (a disabled family, or gain
+// 0) leaves the rows whose springs are all within the limit, and returns
+// how many rows had a spring more than 1% past it; a compliant one 0.
+int sweep_family_colour(const ClothModel& model, const ConstraintGains& gains, ClothState& state, int family,
+                        int colour, int row_begin, int row_end);
 
 // The rows a colour of family f has springs in, as [begin, end): all rows
 // with slots, for a family along rows (its colours alternate along x).

@@ -5,6 +5,7 @@
 #include "xpbd_step.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 
@@ -37,6 +38,7 @@ struct XpbdContext {
   bool& search;
   double& slack;
   std::atomic<int>& next_chunk;  // the search's next chunk of masses
+  std::array<std::atomic<int>, 4>& limit_rows;  // rows far past the limit in each of a substep's last sweeps
 };
 
 // The neighbour list at the state's positions, made from the candidates
@@ -108,14 +110,20 @@ void predict(const XpbdContext& c, Range r) {
   }
 }
 
-// Every family, colour by colour, each thread its share of the rows.
-void sweep_springs(const XpbdContext& c, StageTeam& team, const xpbd::ConstraintGains& gains) {
+// Every family, colour by colour, each thread its share of the rows; where
+// `far_past` is given, the team's rows with a spring more than 1% past the
+// limit are added to it (read after the last barrier, the same on every thread).
+void sweep_springs(const XpbdContext& c, StageTeam& team, const xpbd::ConstraintGains& gains,
+                   std::atomic<int>* far_past = nullptr) {
+  int rows_far_past = 0;
   for (int f = 0; f < spring_family_count; ++f) {
     const xpbd::RowSpan rows = xpbd::family_rows(c.model, f);
     const Range mine = team.share(rows.end - rows.begin);
     for (int colour = 0; colour < 2; ++colour) {
-      xpbd::sweep_family_colour(c.model, gains, c.state, f, colour, rows.begin + mine.begin,
-                                rows.begin + mine.end);
+      const bool last = f == spring_family_count - 1 && colour == 1;
+      rows_far_past += xpbd::sweep_family_colour(c.model, gains, c.state, f, colour, rows.begin + mine.begin,
+                                                 rows.begin + mine.end);
+      if (last && far_past) far_past->fetch_add(rows_far_past, std::memory_order_relaxed);
       team.wait();
     }
   }
@@ -165,12 +173,22 @@ void self_contact_stage(const XpbdContext& c, StageTeam& team) {
 void colliders_stage(const XpbdContext& c, StageTeam& team) {
   verlet_solver::collide_range(c.model, c.colliders, c.state, c.state.time, c.state.time + c.params.dt(),
                                team.share(c.model.particle_count));
-  team.end_stage(c.ws.profile.colliders);
+  team.end_stage(c.ws.profile.colliders, [&] {
+    for (std::atomic<int>& rows : c.limit_rows) rows = 0;
+  });
 }
 
-// the 10% limit once more (what the pushes out stretched), tearing, the clock
+// the 10% limit once more (what the pushes out stretched), and again
+// while the last sweep found a spring more than 1% past it, up to
+// limit_rows.size() sweeps (a sweep's moves along one spring stretch the
+// next: a fold's contacts leave such springs, a drape none); then tearing
+// and the clock
 void limit_and_tear_stage(const XpbdContext& c, StageTeam& team) {
-  sweep_springs(c, team, c.limit_only);
+  sweep_springs(c, team, c.limit_only, &c.limit_rows[0]);
+  for (std::size_t k = 1; k < c.limit_rows.size(); ++k) {
+    if (c.limit_rows[k - 1].load(std::memory_order_relaxed) == 0) break;
+    sweep_springs(c, team, c.limit_only, &c.limit_rows[k]);
+  }
   team.end_stage(c.ws.profile.provot, [&] {
     if (c.params.tearing()) tear_springs(c.model, c.params, c.state);
     c.state.time += c.params.dt();
@@ -194,6 +212,7 @@ void xpbd_simulate_steps(const ClothModel& model, const Colliders& colliders, co
   bool rebuild = false, search = false;
   double slack = 0.0;
   std::atomic<int> next_chunk{0};
+  std::array<std::atomic<int>, 4> limit_rows{};
   const XpbdContext c{model,
                       colliders,
                       params,
@@ -206,7 +225,8 @@ void xpbd_simulate_steps(const ClothModel& model, const Colliders& colliders, co
                       rebuild,
                       search,
                       slack,
-                      next_chunk};
+                      next_chunk,
+                      limit_rows};
   StageTeam::run(threads, [&](StageTeam& team) {
     for (int s = 0; s < steps; ++s) {
       predict_stage(c, team);
