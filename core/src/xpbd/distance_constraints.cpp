@@ -54,6 +54,19 @@ inline StepShares step_shares(double gain) { return {gain / (gain + 1.0), 2.0 * 
   return l > 0.0 ? live * (l - target) / l : 0.0;
 }
 
+// One spring's projection, its ends a and b moved along it by their shares
+// (half each, or all to a free end whose other end is pinned).
+[[gnu::always_inline]] inline void project_spring(double& ax, double& ay, double& az, double& bx, double& by,
+                                                  double& bz, double wa, double wb, double rest, double live,
+                                                  StepShares shares) {
+  const double n = wa + wb;
+  const double dx = ax - bx, dy = ay - by, dz = az - bz;
+  const double shift = spring_shift(dx, dy, dz, n, shares, rest, live);
+  const double share_a = n > 1.5 ? 0.5 : wa, share_b = n > 1.5 ? 0.5 : wb;
+  ax -= share_a * shift * dx, ay -= share_a * shift * dy, az -= share_a * shift * dz;
+  bx += share_b * shift * dx, by += share_b * shift * dy, bz += share_b * shift * dz;
+}
+
 // How far past their limits springs [0, len) are, for a limit-only sweep
 // (gain 0): 0 where every one's squared length is below 0.99999 of its
 // squared limit, so the projection would move nothing (each length is
@@ -82,14 +95,8 @@ inline StepShares step_shares(double gain) { return {gain / (gain + 1.0), 2.0 * 
                                          const double* __restrict wa, const double* __restrict wb,
                                          const double* __restrict rest, const float* __restrict alive,
                                          StepShares shares, int len) {
-  for (int q = 0; q < len; ++q) {
-    const double n = wa[q] + wb[q];
-    const double dx = ax[q] - bx[q], dy = ay[q] - by[q], dz = az[q] - bz[q];
-    const double shift = spring_shift(dx, dy, dz, n, shares, rest[q], alive[q]);
-    const double share_a = n > 1.5 ? 0.5 : wa[q], share_b = n > 1.5 ? 0.5 : wb[q];
-    ax[q] -= share_a * shift * dx, ay[q] -= share_a * shift * dy, az[q] -= share_a * shift * dz;
-    bx[q] += share_b * shift * dx, by[q] += share_b * shift * dy, bz[q] += share_b * shift * dz;
-  }
+  for (int q = 0; q < len; ++q)
+    project_spring(ax[q], ay[q], az[q], bx[q], by[q], bz[q], wa[q], wb[q], rest[q], alive[q], shares);
 }
 
 // The springs of one colour along a row (b = a - step, step 1 or 2), in
@@ -108,12 +115,7 @@ template <int step>
   for (int j = 0; j < step; ++j) {
     for (int a = first + j; a < width; a += 2 * step) {
       const int b = a - step;
-      const double n = w[a] + w[b];
-      const double dx = x[a] - x[b], dy = y[a] - y[b], dz = z[a] - z[b];
-      const double shift = spring_shift(dx, dy, dz, n, shares, rest[a], alive[a]);
-      const double share_a = n > 1.5 ? 0.5 : w[a], share_b = n > 1.5 ? 0.5 : w[b];
-      x[a] -= share_a * shift * dx, y[a] -= share_a * shift * dy, z[a] -= share_a * shift * dz;
-      x[b] += share_b * shift * dx, y[b] += share_b * shift * dy, z[b] += share_b * shift * dz;
+      project_spring(x[a], y[a], z[a], x[b], y[b], z[b], w[a], w[b], rest[a], alive[a], shares);
     }
   }
 }
