@@ -173,9 +173,7 @@ void self_contact_stage(const XpbdContext& c, StageTeam& team) {
 void colliders_stage(const XpbdContext& c, StageTeam& team) {
   verlet_solver::collide_range(c.model, c.colliders, c.state, c.state.time, c.state.time + c.params.dt(),
                                team.share(c.model.particle_count));
-  team.end_stage(c.ws.profile.colliders, [&] {
-    for (std::atomic<int>& rows : c.limit_rows) rows = 0;
-  });
+  team.end_stage(c.ws.profile.colliders);
 }
 
 // the 10% limit once more (what the pushes out stretched), and again
@@ -190,6 +188,8 @@ void limit_and_tear_stage(const XpbdContext& c, StageTeam& team) {
     sweep_springs(c, team, c.limit_only, &c.limit_rows[k]);
   }
   team.end_stage(c.ws.profile.provot, [&] {
+    // every thread has read the counts: zero for the next substep
+    for (std::atomic<int>& rows : c.limit_rows) rows = 0;
     if (c.params.tearing()) tear_springs(c.model, c.params, c.state);
     c.state.time += c.params.dt();
     ++c.state.step_count;
