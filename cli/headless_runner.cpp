@@ -143,7 +143,8 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
   if (scene.params.solver == Solver::xpbd)
     summary["xpbd"] = {{"neighbour_builds", ws->xpbd.builds},
                        {"neighbour_searches", ws->xpbd.searches},
-                       {"neighbour_pairs", ws->xpbd.pair_i.size()}};
+                       {"neighbour_updates", ws->xpbd.updates},
+                       {"neighbour_pairs", ws->xpbd.pair_i.size() + ws->xpbd.added.i.size()}};
   const StepProfile& prof = ws->profile;
   summary["stage_ms_per_step"] = {
       {"forces", 1e3 * prof.forces / std::max<double>(1, prof.steps)},

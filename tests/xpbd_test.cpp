@@ -208,6 +208,77 @@ TEST(XpbdNeighbours, ListsFromASearchWithSlackAreTheListsOfANewSearch) {
   EXPECT_EQ(xpbd::search_slack(state, reused, rule), 0.0);  // a frame like this one would not reuse them
 }
 
+// Whether (i, j) is listed, in the list's own pairs or the pairs updates added.
+int times_listed(const XpbdWorkspace& ws, int i, int j) {
+  int times = 0;
+  for (std::size_t k = 0; k < ws.pair_i.size(); ++k) times += ws.pair_i[k] == i && ws.pair_j[k] == j;
+  for (std::size_t k = 0; k < ws.added.i.size(); ++k) times += ws.added.i[k] == i && ws.added.j[k] == j;
+  return times;
+}
+
+// A search's list, then a few masses moved past half the margin and the
+// rest a little: the update finds the moved masses' pairs again, at their
+// new built_at, so every pair within distance + margin at the masses'
+// built_at is listed once, the added pairs in order, the list holds again,
+// and a second update builds on the first. Too many masses moved, or a list
+// not made by a search, is left to a search.
+TEST(XpbdNeighbours, AnUpdateFindsTheMovedMassesPairsAgain) {
+  const ClothModel model = neighbour_test_cloth();
+  ClothState state = model.initial_state();
+  const XpbdContactRule rule = xpbd_contact_rule(model);
+  const int n = model.particle_count;
+  for (int i = 0; i < n; ++i)
+    state.set(i, 0.08 * Vec3(std::sin(1.3 * i), std::cos(2.1 * i), std::sin(0.7 * i + 1)));
+  XpbdWorkspace ws;
+  xpbd::build_neighbours(model, state, rule, ws);
+  // each update: a few masses by 1.5 margins, one of them onto a mass of
+  // the same update (3 onto 150), then onto one of the update before (90 onto 40)
+  struct Moves {
+    std::vector<int> masses;
+    int onto, next_to;
+  };
+  const Moves first_moves{{3, 40, 41, 77, 150}, 3, 150}, second_moves{{41, 90, 151}, 90, 40};
+  for (const Moves& moves : {first_moves, second_moves}) {
+    for (int i = 0; i < n; ++i)  // every mass up to a quarter of the margin
+      state.set(i, state.get(i) + 0.25 / std::sqrt(3.0) * rule.margin *
+                                      Vec3(std::sin(5.1 * i), std::cos(3.7 * i), std::sin(2.3 * i + 2)));
+    for (int i : moves.masses)
+      state.set(i, state.get(i) + Vec3(1.5 * rule.margin, -0.5 * rule.margin, 0.25 * rule.margin * (i % 3)));
+    state.set(moves.onto, state.get(moves.next_to) + Vec3(0.0, 0.5 * rule.distance, 0.0));
+    ASSERT_FALSE(xpbd::neighbours_still_valid(state, ws, rule));
+    ASSERT_TRUE(xpbd::update_neighbours(model, state, rule, ws));
+    EXPECT_TRUE(xpbd::neighbours_still_valid(state, ws, rule));
+    for (int i : moves.masses)
+      EXPECT_EQ(Vec3(ws.built_at[0][i], ws.built_at[1][i], ws.built_at[2][i]), state.get(i));
+    EXPECT_EQ(times_listed(ws, std::min(moves.onto, moves.next_to), std::max(moves.onto, moves.next_to)), 1);
+    ClothState at = state;  // every mass at its built_at
+    for (int axis = 0; axis < 3; ++axis) at.position[axis] = ws.built_at[axis];
+    const std::vector<std::pair<int, int>> near = near_pairs_by_hand(at, rule.distance + rule.margin);
+    std::size_t listed_near = 0;
+    for (const auto& [i, j] : near) {
+      ASSERT_EQ(times_listed(ws, i, j), 1) << i << " " << j;
+      EXPECT_EQ(ws.has_neighbours[i], 1);
+      ++listed_near;
+    }
+    EXPECT_GT(listed_near, 500u);
+    for (const auto& [i, j] : near_pairs_by_hand(state, rule.distance))  // every contact now
+      EXPECT_EQ(times_listed(ws, i, j), 1) << i << " " << j;
+    ASSERT_FALSE(ws.added.i.empty());
+    for (std::size_t k = 1; k < ws.added.i.size(); ++k)
+      EXPECT_LT(std::pair(ws.added.i[k - 1], ws.added.j[k - 1]), std::pair(ws.added.i[k], ws.added.j[k]));
+  }
+  EXPECT_EQ(ws.updates, 2u);
+  EXPECT_EQ(ws.searches, 1u);
+  ClothState far = state;  // every mass moved: a search costs less
+  for (int i = 0; i < n; ++i) far.set(i, far.get(i) + Vec3(0.0, 0.0, i % 2 ? rule.margin : -rule.margin));
+  EXPECT_FALSE(xpbd::update_neighbours(model, far, rule, ws));
+  EXPECT_EQ(ws.updates, 2u);
+  xpbd::select_pairs(model, state, rule, ws);  // a list without a search: its grid is elsewhere
+  EXPECT_TRUE(ws.added.i.empty());
+  state.set(3, state.get(3) + Vec3(rule.margin, 0.0, 0.0));
+  EXPECT_FALSE(xpbd::update_neighbours(model, state, rule, ws));
+}
+
 // Masses spread over a kilometre, a few of them not finite: the grid's cells
 // grow so the box holds at most 8 a mass, and the list is still every near
 // pair (none with a mass that is not finite).

@@ -46,14 +46,35 @@ XpbdContactRule xpbd_contact_rule(const ClothSpec& cloth);
 // positions it was built at. Sized on the first xpbd step; no allocation
 // after that unless the list outgrows its capacity.
 struct XpbdWorkspace {
+  // pairs (i[k], j[k]) and their contact distances (m)
+  struct Selection {
+    std::vector<int> i, j;
+    std::vector<double> distance;
+  };
   // pairs (pair_i[k], pair_j[k]), i < j, within distance + margin at the
   // build, sorted by i then j, and their contact distance (m)
   std::vector<int> pair_i, pair_j;
   std::vector<double> pair_distance;
   std::vector<std::uint8_t> has_neighbours;  // per mass: in some pair (its prediction is capped)
-  Coords built_at;                           // positions when the list was built
+  Coords built_at;                           // per mass: its position when its pairs were found
   bool built = false;
   std::uint64_t builds = 0;  // lists made since the workspace was made (a test reads it)
+  // A list brought up to date mid-frame (update_neighbours, self_contacts.h):
+  // the masses whose pairs were found again, at a built_at of their own,
+  // since the grid was made; per mass, 1 for those and 2 for the ones of
+  // the update under way. grid_at_list: the grid's entries are at built_at
+  // (but for those masses), the list having been selected at the search's state.
+  std::vector<int> moved_since_grid;
+  std::vector<std::uint8_t> moved_mark;
+  bool grid_at_list = false, grid_fresh = false;  // grid_fresh: made since the list
+  std::uint64_t updates = 0;                      // lists brought up to date since the workspace was made
+  // the pairs updates added, (i, j) in order, after the list's own (its
+  // pairs of a moved mass stay: a pair listed but apart is no contact)
+  Selection added;
+  std::vector<int> moving;                 // an update's masses
+  std::vector<std::uint64_t> found_pairs;  // their pairs (i << 32 | j)
+  std::vector<std::size_t> added_order;    // merging one update's pairs into the earlier ones'
+  Selection added_sorted;
   // the pairs the last grid search found, within distance + margin +
   // candidate_slack of each other at candidates_at, in the list's order:
   // while no two masses have closed in by more than the slack since, every
@@ -85,10 +106,6 @@ struct XpbdWorkspace {
   std::vector<std::vector<std::uint64_t>> thread_pairs;
   std::vector<std::size_t> pair_start, pair_fill;
   // each thread's part of a list being made: pairs of its masses (in order)
-  struct Selection {
-    std::vector<int> i, j;
-    std::vector<double> distance;
-  };
   std::vector<Selection> thread_selected;
   // tethers (long-range attachments): mass i's k-th pin tether_pin[k n + i]
   // and its length tether_length[k n + i], k < tether_count (every mass

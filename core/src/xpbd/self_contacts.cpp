@@ -1,6 +1,7 @@
 #include "self_contacts.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -115,6 +116,15 @@ namespace {
 // two tests, either enough: every mass within margin / 2 of where it was
 // (a cloth held by its pins), or every displacement within a box whose
 // diagonal is the margin (a cloth moving as a whole).
+// A pair's contact distance, min(rule.distance, its rest distance); the
+// square root only where it can be below the rule's (most pairs are farther
+// apart at rest).
+double contact_distance(const ClothModel& model, const XpbdContactRule& rule, int i, int j) {
+  const Vec3 apart = model.rest_position[i] - model.rest_position[j];
+  const bool far = apart.squaredNorm() > (1.0 + 1e-9) * (rule.distance * rule.distance);
+  return far ? rule.distance : std::min(rule.distance, apart.norm());
+}
+
 bool moved_less_than(const ClothState& state, const Coords& at, double margin) {
   const int n = state.particle_count();
   double farthest2 = 0.0;
@@ -163,6 +173,8 @@ void place_cells(const ClothModel& model, const ClothState& state, const XpbdCon
   ws.mass_cell.resize(n);
   ws.mass_entry.resize(n);
   ws.has_neighbours.resize(n);
+  ws.moved_since_grid.clear();  // a new grid: no entry behind
+  ws.moved_mark.assign(n, 0);
   for (int axis = 0; axis < 3; ++axis) {
     ws.entry_position[axis].resize(n);
     ws.candidates_at[axis].resize(n);
@@ -302,6 +314,7 @@ void order_pairs(XpbdWorkspace& ws, int begin, int end) {
 
 void finish_search(XpbdWorkspace& ws) {
   ws.searched = true;
+  ws.grid_fresh = true;
   ++ws.searches;
 }
 
@@ -333,13 +346,9 @@ void select_share(const ClothModel& model, const ClothState& state, const XpbdCo
       const int j = ws.candidate_j[k];
       const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
       if (!(dx * dx + dy * dy + dz * dz < reach2)) continue;
-      // the contact distance; the square root only where it can be below the
-      // rule's (most pairs are farther apart at rest)
-      const Vec3 apart = model.rest_position[i] - model.rest_position[j];
-      const bool far = apart.squaredNorm() > (1.0 + 1e-9) * (rule.distance * rule.distance);
       out.i.push_back(i);
       out.j.push_back(j);
-      out.distance.push_back(far ? rule.distance : std::min(rule.distance, apart.norm()));
+      out.distance.push_back(contact_distance(model, rule, i, j));
     }
   }
   std::swap(out, ws.thread_selected[thread]);
@@ -360,6 +369,13 @@ void join_selections(const ClothState& state, XpbdWorkspace& ws, int threads) {
   ws.built_at = state.position;
   ws.built = true;
   ++ws.builds;
+  ws.grid_at_list = ws.grid_fresh;
+  ws.grid_fresh = false;
+  for (int i : ws.moved_since_grid) ws.moved_mark[i] = 0;
+  ws.moved_since_grid.clear();
+  ws.added.i.clear();
+  ws.added.j.clear();
+  ws.added.distance.clear();
 }
 
 void select_pairs(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws) {
@@ -378,23 +394,158 @@ void build_neighbours(const ClothModel& model, const ClothState& state, const Xp
   select_pairs(model, state, rule, ws);
 }
 
-void project_contacts(const ClothModel& model, ClothState& state, const XpbdWorkspace& ws, double friction) {
+namespace {
+
+// The cell of a position, each coordinate clamped into the grid (a position
+// beyond the box is as near the entries as the edge cells are); false for a
+// position that is not finite, which is near nothing.
+bool clamped_cell(const XpbdWorkspace& ws, const Vec3& p, std::array<std::uint32_t, 3>& c) {
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!std::isfinite(p[axis])) return false;
+    const double at = std::floor((p[axis] - ws.grid_origin[axis]) / ws.cell_size);
+    c[axis] = static_cast<std::uint32_t>(std::clamp(at, 0.0, double(ws.grid_cells[axis] - 1)));
+  }
+  return true;
+}
+
+bool grid_neighbours(int i, int j, int width) {
+  return std::abs(i % width - j % width) <= 1 && std::abs(i / width - j / width) <= 1;
+}
+
+Vec3 built_position(const XpbdWorkspace& ws, int i) {
+  return {ws.built_at[0][i], ws.built_at[1][i], ws.built_at[2][i]};
+}
+
+// The pairs of a mass of the update (moved_mark 2) at its new built_at,
+// into ws.found_pairs: the grid's entries around it but for the masses
+// moved since the grid (their entries are behind), then those masses one
+// by one; a pair of two masses of the update once, from the lower index.
+void find_pairs_again(const ClothModel& model, const XpbdContactRule& rule, XpbdWorkspace& ws, int i) {
+  const double reach = rule.distance + rule.margin, reach2 = reach * reach;
+  const int width = model.num_width_points;
+  const Vec3 p = built_position(ws, i);
+  const auto add = [&](int j) {
+    if (grid_neighbours(i, j, width)) return;
+    ws.found_pairs.push_back(static_cast<std::uint64_t>(std::min(i, j)) << 32 |
+                             static_cast<std::uint32_t>(std::max(i, j)));
+  };
+  std::array<std::uint32_t, 3> c;
+  if (!clamped_cell(ws, p, c)) return;
+  const std::uint32_t nx = ws.grid_cells[0], ny = ws.grid_cells[1], nz = ws.grid_cells[2];
+  const std::uint32_t z_first = c[2] == 0 ? 0 : c[2] - 1, z_last = std::min(c[2] + 1, nz - 1);
+  for (std::uint32_t ax = c[0] == 0 ? 0 : c[0] - 1; ax <= std::min(c[0] + 1, nx - 1); ++ax)
+    for (std::uint32_t ay = c[1] == 0 ? 0 : c[1] - 1; ay <= std::min(c[1] + 1, ny - 1); ++ay) {
+      const std::uint32_t base = (ax * ny + ay) * nz;
+      for (std::uint32_t e = ws.cell_start[base + z_first]; e < ws.cell_start[base + z_last + 1]; ++e) {
+        const int j = static_cast<int>(ws.cell_entries[e]);
+        if (ws.moved_mark[j] != 0) continue;
+        const double dx = p.x() - ws.entry_position[0][e], dy = p.y() - ws.entry_position[1][e],
+                     dz = p.z() - ws.entry_position[2][e];
+        if (dx * dx + dy * dy + dz * dz < reach2) add(j);
+      }
+    }
+  for (int j : ws.moved_since_grid) {
+    if (j == i || (ws.moved_mark[j] == 2 && j < i)) continue;
+    const Vec3 d = p - built_position(ws, j);
+    if (d.x() * d.x() + d.y() * d.y() + d.z() * d.z() < reach2) add(j);
+  }
+}
+
+}  // namespace
+
+bool update_neighbours(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
+                       XpbdWorkspace& ws) {
+  if (!ws.built || !ws.grid_at_list) return false;
+  const int n = model.particle_count;
+  const double half2 = 0.25 * rule.margin * rule.margin;
+  // the masses that moved more than margin / 2 since their pairs were found
+  // (a position that is not finite moved), and how many of them for the
+  // first time since the grid
+  ws.moving.clear();
+  std::size_t first_time = 0;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 d = state.get(i) - built_position(ws, i);
+    if (d.squaredNorm() <= half2) continue;
+    ws.moving.push_back(i);
+    first_time += ws.moved_mark[i] == 0;
+  }
+  // each mass of the update tests every mass moved since the grid: past a
+  // few of them a new search costs less
+  const std::size_t most = std::max<std::size_t>(64, static_cast<std::size_t>(n) / 64);
+  if (ws.moving.empty() || ws.moved_since_grid.size() + first_time > most) return false;
+  for (int i : ws.moving) {
+    if (ws.moved_mark[i] == 0) ws.moved_since_grid.push_back(i);
+    ws.moved_mark[i] = 2;
+    for (int axis = 0; axis < 3; ++axis) ws.built_at[axis][i] = state.position[axis][i];
+  }
+  ws.found_pairs.clear();
+  for (int i : ws.moving) find_pairs_again(model, rule, ws, i);
+  std::sort(ws.found_pairs.begin(), ws.found_pairs.end());
+  // the pairs found that are not listed yet, into `added` in (i, j) order
+  const auto listed = [&](const std::vector<int>& pi, const std::vector<int>& pj, int i, int j) {
+    const auto [first, last] = std::equal_range(pi.begin(), pi.end(), i);
+    const auto js = pj.begin() + (first - pi.begin()), je = pj.begin() + (last - pi.begin());
+    return std::binary_search(js, je, j);
+  };
+  const std::size_t before = ws.added.i.size();
+  for (std::uint64_t key : ws.found_pairs) {
+    const int i = static_cast<int>(key >> 32), j = static_cast<int>(key & 0xffffffffu);
+    if (listed(ws.pair_i, ws.pair_j, i, j) || listed(ws.added.i, ws.added.j, i, j)) continue;
+    ws.added.i.push_back(i);
+    ws.added.j.push_back(j);
+    ws.added.distance.push_back(contact_distance(model, rule, i, j));
+    ws.has_neighbours[i] = ws.has_neighbours[j] = 1;
+  }
+  if (before > 0 && before < ws.added.i.size()) {  // the new ones merged into the earlier ones' order
+    std::vector<std::size_t>& order = ws.added_order;
+    order.resize(ws.added.i.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::inplace_merge(order.begin(), order.begin() + before, order.end(), [&](std::size_t a, std::size_t b) {
+      return std::pair(ws.added.i[a], ws.added.j[a]) < std::pair(ws.added.i[b], ws.added.j[b]);
+    });
+    XpbdWorkspace::Selection& sorted = ws.added_sorted;
+    sorted.i.clear();
+    sorted.j.clear();
+    sorted.distance.clear();
+    for (std::size_t k : order) {
+      sorted.i.push_back(ws.added.i[k]);
+      sorted.j.push_back(ws.added.j[k]);
+      sorted.distance.push_back(ws.added.distance[k]);
+    }
+    std::swap(ws.added, sorted);
+  }
+  for (int i : ws.moving) ws.moved_mark[i] = 1;
+  ++ws.updates;
+  return true;
+}
+
+namespace {
+
+// The contacts of pairs (pi[k], pj[k]) at distances dist[k], in order.
+void project_pairs(const ClothModel& model, ClothState& state, const std::vector<int>& pi,
+                   const std::vector<int>& pj, const std::vector<double>& dist, double friction) {
   const double* w = model.free_weight.data();
-  const std::size_t pairs = ws.pair_i.size();
+  const std::size_t pairs = pi.size();
   const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
   for (std::size_t k = 0; k < pairs; ++k) {
-    const int i = ws.pair_i[k], j = ws.pair_j[k];
+    const int i = pi[k], j = pj[k];
     // most listed pairs are apart: a test a hair wider than xpbd_contact's
     // own, whatever order its sum takes, skips them
-    const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j], reach = ws.pair_distance[k];
+    const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j], reach = dist[k];
     if (dx * dx + dy * dy + dz * dz > (1.0 + 1e-9) * (reach * reach)) continue;
-    Vec3 pi = state.get(i), pj = state.get(j);
-    if (xpbd_contact(pi, pj, state.get_last(i), state.get_last(j), w[i], w[j], ws.pair_distance[k],
-                     friction)) {
-      state.set(i, pi);
-      state.set(j, pj);
+    Vec3 a = state.get(i), b = state.get(j);
+    if (xpbd_contact(a, b, state.get_last(i), state.get_last(j), w[i], w[j], reach, friction)) {
+      state.set(i, a);
+      state.set(j, b);
     }
   }
+}
+
+}  // namespace
+
+void project_contacts(const ClothModel& model, ClothState& state, const XpbdWorkspace& ws, double friction) {
+  project_pairs(model, state, ws.pair_i, ws.pair_j, ws.pair_distance, friction);
+  project_pairs(model, state, ws.added.i, ws.added.j, ws.added.distance, friction);
 }
 
 }  // namespace xpbd

@@ -73,6 +73,17 @@ void select_share(const ClothModel& model, const ClothState& state, const XpbdCo
                   int thread, Range masses);
 void join_selections(const ClothState& state, XpbdWorkspace& ws, int threads);
 
+// The list brought up to date mid-frame, when it no longer holds
+// (neighbours_still_valid): each mass that moved more than margin / 2
+// since its pairs were found gets them found again at its position now, its
+// own built_at; the list keeps the other masses' pairs. A pair not listed
+// is then still more than distance + margin apart at the two masses'
+// built_at, so the list holds again. On one thread. Only where the grid's
+// entries are at the list's built_at (a search made the list) and few masses
+// moved; false otherwise, leaving the list alone for a search.
+bool update_neighbours(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
+                       XpbdWorkspace& ws);
+
 // Every listed pair's contact in list order; state.last_position holds the
 // positions at the substep's start, for friction.
 void project_contacts(const ClothModel& model, ClothState& state, const XpbdWorkspace& ws, double friction);

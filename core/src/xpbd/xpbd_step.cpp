@@ -162,7 +162,10 @@ void springs_stage(const XpbdContext& c, StageTeam& team) {
 // masses have moved too far apart for it to hold every contact
 void self_contact_stage(const XpbdContext& c, StageTeam& team) {
   if (!c.self_collision) return;
-  team.serial([&] { c.rebuild = !contacts::neighbours_still_valid(c.state, c.ws.xpbd, c.rule); });
+  team.serial([&] {
+    c.rebuild = !contacts::neighbours_still_valid(c.state, c.ws.xpbd, c.rule) &&
+                !contacts::update_neighbours(c.model, c.state, c.rule, c.ws.xpbd);
+  });
   if (c.rebuild) make_neighbour_list(c, team, false);
   team.end_stage(c.ws.profile.self_collision,
                  [&] { contacts::project_contacts(c.model, c.state, c.ws.xpbd, c.params.self_friction); });
