@@ -357,6 +357,48 @@ TEST(XpbdSweeps, EachColourGivesAPlainLoopsBits) {
   }
 }
 
+// Four limit-only sweeps over a cloth stretched in its last rows, the later
+// ones told which rows the earlier moved (RowTouches): the bits of four
+// full sweeps, each sweep still finding springs past the limit, and the
+// rows far from the stretched ones never checked again, so never moved.
+TEST(XpbdSweeps, LaterLimitSweepsCheckOnlyMovedRowsAndKeepTheBits) {
+  Scene s = shipped_scene("pinned2.json");
+  s.cloth.num_width_points = 13;
+  s.cloth.num_height_points = 11;
+  s.cloth.pinned = {{0, 0}, {12, 0}};
+  const ClothModel model = build_cloth_model(s.cloth);
+  ClothState full = model.initial_state();
+  for (int i = 8 * 13; i < model.particle_count; ++i) {  // rows 8-10 stretched along x 15%, the rest at rest
+    const Vec3 p = full.get(i);
+    full.set(i, Vec3(0.5 + 1.15 * (p.x() - 0.5), p.y(), p.z()));
+  }
+  ClothState tracked = full;
+  std::vector<std::uint64_t> touched_at(model.num_height_points, 0);
+  sweeps::RowTouches touches{touched_at.data(), 1, true};
+  const sweeps::ConstraintGains limit_only{};
+  for (int sweep = 0; sweep < 4; ++sweep) {
+    const ClothState before = full;
+    int far_past = 0;
+    for (int f = 0; f < spring_family_count; ++f) {
+      const sweeps::RowSpan rows = sweeps::family_rows(model, f);
+      for (int colour = 0; colour < 2; ++colour) {
+        far_past += sweeps::sweep_family_colour(model, limit_only, full, f, colour, rows.begin, rows.end);
+        sweeps::sweep_family_colour(model, limit_only, tracked, f, colour, rows.begin, rows.end, &touches);
+      }
+    }
+    for (int i = 0; i < model.particle_count; ++i)
+      ASSERT_EQ(tracked.get(i), full.get(i)) << sweep << " " << i;
+    EXPECT_GT(far_past, 0) << sweep;
+    int moved = 0;
+    for (int i = 0; i < model.particle_count; ++i) moved += full.get(i) != before.get(i);
+    EXPECT_GT(moved, 0) << sweep;
+    touches.first = false;
+    ++touches.sweep;
+  }
+  EXPECT_EQ(touched_at[10], 4u);
+  for (int row = 0; row < 4; ++row) EXPECT_EQ(touched_at[row], 0u) << row;
+}
+
 // With no spring stretched and nothing touched, each mass follows the
 // solver's damped Verlet prediction: v_k = keep v_(k-1) + g h^2, x_n = x_0 + sum v_k.
 TEST(XpbdSolver, FreeFallFollowsItsIntegratorsClosedForm) {

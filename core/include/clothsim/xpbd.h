@@ -107,6 +107,10 @@ struct XpbdWorkspace {
   std::vector<std::size_t> pair_start, pair_fill;
   // each thread's part of a list being made: pairs of its masses (in order)
   std::vector<Selection> thread_selected;
+  // per cloth row: the last limit-only sweep that moved one of its masses
+  // (distance_constraints.h, RowTouches), and how many sweeps there were
+  std::vector<std::uint64_t> row_touched_at;
+  std::uint64_t limit_sweeps = 0;
   // tethers (long-range attachments): mass i's k-th pin tether_pin[k n + i]
   // and its length tether_length[k n + i], k < tether_count (every mass
   // has as many; a pinned mass is its own pin at an infinite length); made

@@ -184,7 +184,7 @@ RowSpan family_rows(const ClothModel& model, int family) {
 }
 
 int sweep_family_colour(const ClothModel& model, const ConstraintGains& gains, ClothState& state, int family,
-                        int colour, int row_begin, int row_end) {
+                        int colour, int row_begin, int row_end, RowTouches* touches) {
   const SpringFamily& fam = model.spring_families[family];
   const int width = model.num_width_points;
   const double* w = model.free_weight.data();
@@ -196,15 +196,27 @@ int sweep_family_colour(const ClothModel& model, const ConstraintGains& gains, C
   // and a row whose springs are all well within it stays as it is
   const bool limit_only = !gains.compliant[family] || gains.gain == 0.0;
   const StepShares shares = step_shares(gains.compliant[family] ? gains.gain : 0.0);
+  // whether a row's springs, from `row` to `row - dy`, may have moved since
+  // the last sweep checked them; and their rows marked moved
+  RowTouches* const marks = limit_only ? touches : nullptr;
+  const auto may_have_moved = [&](int row, int other) {
+    return marks == nullptr || marks->first || marks->touched_at[row] + 1 >= marks->sweep ||
+           marks->touched_at[other] + 1 >= marks->sweep;
+  };
+  const auto mark = [&](int row, int other) {
+    if (marks != nullptr) marks->touched_at[row] = marks->touched_at[other] = marks->sweep;
+  };
   int far_past = 0;
   if (fam.dy == 0) {
     const int step = std::abs(fam.dx);
     for (int row = row_begin; row < row_end; ++row) {
       const int a = row * width + step, b = row * width;
       if (limit_only) {
+        if (!may_have_moved(row, row)) continue;
         const int past = past_limit(x + a, y + a, z + a, x + b, y + b, z + b, limit_squared + a, width - step);
         if (past == 0) continue;
         far_past += past == 2;
+        mark(row, row);
       }
       if (step == 1)
         sweep_along_row<1>(x + b, y + b, z + b, w + b, rest + b, alive + b, shares, width, colour);
@@ -222,9 +234,11 @@ int sweep_family_colour(const ClothModel& model, const ConstraintGains& gains, C
     const std::ptrdiff_t b = a - fam.offset;
     const int len = x_end - x_begin;
     if (limit_only) {
+      if (!may_have_moved(row, row - dy)) continue;
       const int past = past_limit(x + a, y + a, z + a, x + b, y + b, z + b, limit_squared + a, len);
       if (past == 0) continue;
       far_past += past == 2;
+      mark(row, row - dy);
     }
     sweep_across_rows(x + a, y + a, z + a, x + b, y + b, z + b, w + a, w + b, rest + a, alive + a, shares,
                       len);

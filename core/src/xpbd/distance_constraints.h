@@ -3,11 +3,13 @@
 // colours each (independent sets: no two springs of a colour share a mass),
 // so one sweep of a colour is Gauss-Seidel and its springs may run in any
 // order, in vectors or on several threads, with the same bits.
+#include <cstdint>
+
+#include "../simd_target.h"
 #include "clothsim/cloth_model.h"
 #include "clothsim/cloth_state.h"
 #include "clothsim/sim_params.h"
 #include "clothsim/xpbd.h"
-#include "../simd_target.h"
 
 CLOTHSIM_SIMD_BEGIN
 namespace xpbd {
@@ -19,12 +21,23 @@ struct ConstraintGains {
 };
 ConstraintGains constraint_gains(const ClothModel& model, const SimParams& params);
 
+// Which cloth rows a substep's limit-only sweeps moved, so a later sweep
+// leaves the springs whose masses nothing moved since an earlier sweep
+// found them within the limit (the same bits as projecting them).
+struct RowTouches {
+  std::uint64_t* touched_at;  // per cloth row: the last sweep that moved one of its masses
+  std::uint64_t sweep;        // this sweep's number, one more than the last's
+  bool first;                 // the substep's first: the other stages moved any mass
+};
+
 // Rows [row_begin, row_end) of one colour of family f: the springs whose
 // slot a lies in those rows. A limit-only sweep (a disabled family, or gain
 // 0) leaves the rows whose springs are all within the limit, and returns
 // how many rows had a spring more than 1% past it; a compliant one 0.
+// `touches`, for limit-only sweeps: the rows it moves are marked, and a
+// row whose masses no sweep moved since the last one is left unchecked.
 int sweep_family_colour(const ClothModel& model, const ConstraintGains& gains, ClothState& state, int family,
-                        int colour, int row_begin, int row_end);
+                        int colour, int row_begin, int row_end, RowTouches* touches = nullptr);
 
 // The rows a colour of family f has springs in, as [begin, end): all rows
 // with slots, for a family along rows (its colours alternate along x).

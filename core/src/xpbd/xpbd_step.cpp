@@ -114,7 +114,7 @@ void predict(const XpbdContext& c, Range r) {
 // `far_past` is given, the team's rows with a spring more than 1% past the
 // limit are added to it (read after the last barrier, the same on every thread).
 void sweep_springs(const XpbdContext& c, StageTeam& team, const xpbd::ConstraintGains& gains,
-                   std::atomic<int>* far_past = nullptr) {
+                   std::atomic<int>* far_past = nullptr, xpbd::RowTouches* touches = nullptr) {
   int rows_far_past = 0;
   for (int f = 0; f < spring_family_count; ++f) {
     const xpbd::RowSpan rows = xpbd::family_rows(c.model, f);
@@ -122,7 +122,7 @@ void sweep_springs(const XpbdContext& c, StageTeam& team, const xpbd::Constraint
     for (int colour = 0; colour < 2; ++colour) {
       const bool last = f == spring_family_count - 1 && colour == 1;
       rows_far_past += xpbd::sweep_family_colour(c.model, gains, c.state, f, colour, rows.begin + mine.begin,
-                                                 rows.begin + mine.end);
+                                                 rows.begin + mine.end, touches);
       if (last && far_past) far_past->fetch_add(rows_far_past, std::memory_order_relaxed);
       team.wait();
     }
@@ -185,12 +185,18 @@ void colliders_stage(const XpbdContext& c, StageTeam& team) {
 // next: a fold's contacts leave such springs, a drape none); then tearing
 // and the clock
 void limit_and_tear_stage(const XpbdContext& c, StageTeam& team) {
-  sweep_springs(c, team, c.limit_only, &c.limit_rows[0]);
+  // each sweep numbered, so the later ones check only the rows moved since
+  // (every thread reads the same count: it changes after the last barrier)
+  xpbd::RowTouches touches{c.ws.xpbd.row_touched_at.data(), c.ws.xpbd.limit_sweeps + 1, true};
+  sweep_springs(c, team, c.limit_only, &c.limit_rows[0], &touches);
+  touches.first = false;
   for (std::size_t k = 1; k < c.limit_rows.size(); ++k) {
     if (c.limit_rows[k - 1].load(std::memory_order_relaxed) == 0) break;
-    sweep_springs(c, team, c.limit_only, &c.limit_rows[k]);
+    ++touches.sweep;
+    sweep_springs(c, team, c.limit_only, &c.limit_rows[k], &touches);
   }
   team.end_stage(c.ws.profile.provot, [&] {
+    c.ws.xpbd.limit_sweeps = touches.sweep;
     // every thread has read the counts: zero for the next substep
     for (std::atomic<int>& rows : c.limit_rows) rows = 0;
     if (c.params.tearing()) tear_springs(c.model, c.params, c.state);
@@ -204,6 +210,7 @@ void size_workspace(const ClothModel& model, XpbdWorkspace& ws) {
   if (ws.has_neighbours.size() != static_cast<std::size_t>(model.particle_count))
     ws.built = ws.searched = false;
   if (ws.tethered_pins != model.pinned) xpbd::make_tethers(model, ws);
+  ws.row_touched_at.resize(model.num_height_points, 0);
 }
 
 }  // namespace
