@@ -35,7 +35,8 @@ struct XpbdContactRule {
 // distance = max(2 thickness, 0.9 x the grid spacing): 2 thickness where
 // that is enough to hold, else close enough that no mass fits through a
 // cell of the grid (the farthest point of a cell stretched to the limit is
-// 0.78 spacings from its nearest corner); margin = distance;
+// 0.78 spacings from its nearest corner); margin = distance / 2 (lists
+// that stop holding are brought up to date cheaply, so short ones pay);
 // max_move = distance / 2, so two masses close in by at most one distance a
 // substep and no contact is stepped over; slack = margin / 2.
 XpbdContactRule xpbd_contact_rule(const ClothModel& model);

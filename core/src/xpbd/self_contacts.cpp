@@ -33,7 +33,7 @@ XpbdContactRule contact_rule(double width, double height, int nw, int nh, double
   const double spacing_x = width / std::max(1, nw - 1), spacing_y = height / std::max(1, nh - 1);
   XpbdContactRule rule;
   rule.distance = std::max(2.0 * thickness, 0.9 * std::min(spacing_x, spacing_y));
-  rule.margin = rule.distance;
+  rule.margin = 0.5 * rule.distance;
   rule.max_move = 0.5 * rule.distance;
   rule.slack = 0.5 * rule.margin;
   return rule;
