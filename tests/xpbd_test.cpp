@@ -307,14 +307,20 @@ TEST(XpbdNeighbours, AWideOrBrokenCloudGrowsTheCellsAndMissesNoPair) {
   EXPECT_EQ(ws.has_neighbours[8], 0);
 }
 
-// Every colour sweep against xpbd_distance over the same springs, one by
-// one: the compliant step, and the limit alone (gain 0), where rows whose
-// springs are all within the limit are left as they are.
-TEST(XpbdSweeps, EachColourGivesAPlainLoopsBits) {
+// pinned2 at 13 x 11, pinned at its top corners: a cloth small enough to sweep by hand.
+Scene small_sweep_scene() {
   Scene s = shipped_scene("pinned2.json");
   s.cloth.num_width_points = 13;
   s.cloth.num_height_points = 11;
   s.cloth.pinned = {{0, 0}, {12, 0}};
+  return s;
+}
+
+// Every colour sweep against xpbd_distance over the same springs, one by
+// one: the compliant step, and the limit alone (gain 0), where rows whose
+// springs are all within the limit are left as they are.
+TEST(XpbdSweeps, EachColourGivesAPlainLoopsBits) {
+  const Scene s = small_sweep_scene();
   const ClothModel model = build_cloth_model(s.cloth);
   ClothState start = model.initial_state();
   for (int i = 0; i < model.particle_count; ++i)  // every spring off its rest length
@@ -362,11 +368,7 @@ TEST(XpbdSweeps, EachColourGivesAPlainLoopsBits) {
 // full sweeps, each sweep still finding springs past the limit, and the
 // rows far from the stretched ones never checked again, so never moved.
 TEST(XpbdSweeps, LaterLimitSweepsCheckOnlyMovedRowsAndKeepTheBits) {
-  Scene s = shipped_scene("pinned2.json");
-  s.cloth.num_width_points = 13;
-  s.cloth.num_height_points = 11;
-  s.cloth.pinned = {{0, 0}, {12, 0}};
-  const ClothModel model = build_cloth_model(s.cloth);
+  const ClothModel model = build_cloth_model(small_sweep_scene().cloth);
   ClothState full = model.initial_state();
   for (int i = 8 * 13; i < model.particle_count; ++i) {  // rows 8-10 stretched along x 15%, the rest at rest
     const Vec3 p = full.get(i);
