@@ -112,10 +112,6 @@ std::uint32_t cell_of(const XpbdWorkspace& ws, double x, double y, double z) {
 
 namespace {
 
-// Whether no two masses have moved more than `margin` closer since `at`:
-// two tests, either enough: every mass within margin / 2 of where it was
-// (a cloth held by its pins), or every displacement within a box whose
-// diagonal is the margin (a cloth moving as a whole).
 // A pair's contact distance, min(rule.distance, its rest distance); the
 // square root only where it can be below the rule's (most pairs are farther
 // apart at rest).
@@ -125,6 +121,10 @@ double contact_distance(const ClothModel& model, const XpbdContactRule& rule, in
   return far ? rule.distance : std::min(rule.distance, apart.norm());
 }
 
+// Whether no two masses have moved more than `margin` closer since `at`:
+// two tests, either enough: every mass within margin / 2 of where it was
+// (a cloth held by its pins), or every displacement within a box whose
+// diagonal is the margin (a cloth moving as a whole).
 bool moved_less_than(const ClothState& state, const Coords& at, double margin) {
   const int n = state.particle_count();
   double farthest2 = 0.0;
@@ -416,10 +416,14 @@ Vec3 built_position(const XpbdWorkspace& ws, int i) {
   return {ws.built_at[0][i], ws.built_at[1][i], ws.built_at[2][i]};
 }
 
-// The pairs of a mass of the update (moved_mark 2) at its new built_at,
-// into ws.found_pairs: the grid's entries around it but for the masses
-// moved since the grid (their entries are behind), then those masses one
-// by one; a pair of two masses of the update once, from the lower index.
+// moved_mark's values: a mass moved since the grid (its entry is behind
+// its built_at), and one of the update under way.
+constexpr std::uint8_t entry_behind = 1, moving_now = 2;
+
+// The pairs of a mass of the update at its new built_at, into
+// ws.found_pairs: the grid's entries around it but for the masses moved
+// since the grid (their entries are behind), then those masses one by one;
+// a pair of two masses of the update once, from the lower index.
 void find_pairs_again(const ClothModel& model, const XpbdContactRule& rule, XpbdWorkspace& ws, int i) {
   const double reach = rule.distance + rule.margin, reach2 = reach * reach;
   const int width = model.num_width_points;
@@ -445,10 +449,47 @@ void find_pairs_again(const ClothModel& model, const XpbdContactRule& rule, Xpbd
       }
     }
   for (int j : ws.moved_since_grid) {
-    if (j == i || (ws.moved_mark[j] == 2 && j < i)) continue;
+    if (j == i || (ws.moved_mark[j] == moving_now && j < i)) continue;
     const Vec3 d = p - built_position(ws, j);
     if (d.x() * d.x() + d.y() * d.y() + d.z() * d.z() < reach2) add(j);
   }
+}
+
+// The found pairs that are not listed yet into `added`, in (i, j) order.
+void add_found_pairs(const ClothModel& model, const XpbdContactRule& rule, XpbdWorkspace& ws) {
+  std::sort(ws.found_pairs.begin(), ws.found_pairs.end());
+  const auto listed = [&](const std::vector<int>& pi, const std::vector<int>& pj, int i, int j) {
+    const auto [first, last] = std::equal_range(pi.begin(), pi.end(), i);
+    const auto js = pj.begin() + (first - pi.begin()), je = pj.begin() + (last - pi.begin());
+    return std::binary_search(js, je, j);
+  };
+  const std::size_t before = ws.added.i.size();
+  for (std::uint64_t key : ws.found_pairs) {
+    const int i = static_cast<int>(key >> 32), j = static_cast<int>(key & 0xffffffffu);
+    if (listed(ws.pair_i, ws.pair_j, i, j) || listed(ws.added.i, ws.added.j, i, j)) continue;
+    ws.added.i.push_back(i);
+    ws.added.j.push_back(j);
+    ws.added.distance.push_back(contact_distance(model, rule, i, j));
+    ws.has_neighbours[i] = ws.has_neighbours[j] = 1;
+  }
+  if (before == 0 || before == ws.added.i.size()) return;
+  // the new ones merged into the earlier ones' order
+  std::vector<std::size_t>& order = ws.added_order;
+  order.resize(ws.added.i.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::inplace_merge(order.begin(), order.begin() + before, order.end(), [&](std::size_t a, std::size_t b) {
+    return std::pair(ws.added.i[a], ws.added.j[a]) < std::pair(ws.added.i[b], ws.added.j[b]);
+  });
+  XpbdWorkspace::Selection& sorted = ws.added_sorted;
+  sorted.i.clear();
+  sorted.j.clear();
+  sorted.distance.clear();
+  for (std::size_t k : order) {
+    sorted.i.push_back(ws.added.i[k]);
+    sorted.j.push_back(ws.added.j[k]);
+    sorted.distance.push_back(ws.added.distance[k]);
+  }
+  std::swap(ws.added, sorted);
 }
 
 }  // namespace
@@ -475,46 +516,13 @@ bool update_neighbours(const ClothModel& model, const ClothState& state, const X
   if (ws.moving.empty() || ws.moved_since_grid.size() + first_time > most) return false;
   for (int i : ws.moving) {
     if (ws.moved_mark[i] == 0) ws.moved_since_grid.push_back(i);
-    ws.moved_mark[i] = 2;
+    ws.moved_mark[i] = moving_now;
     for (int axis = 0; axis < 3; ++axis) ws.built_at[axis][i] = state.position[axis][i];
   }
   ws.found_pairs.clear();
   for (int i : ws.moving) find_pairs_again(model, rule, ws, i);
-  std::sort(ws.found_pairs.begin(), ws.found_pairs.end());
-  // the pairs found that are not listed yet, into `added` in (i, j) order
-  const auto listed = [&](const std::vector<int>& pi, const std::vector<int>& pj, int i, int j) {
-    const auto [first, last] = std::equal_range(pi.begin(), pi.end(), i);
-    const auto js = pj.begin() + (first - pi.begin()), je = pj.begin() + (last - pi.begin());
-    return std::binary_search(js, je, j);
-  };
-  const std::size_t before = ws.added.i.size();
-  for (std::uint64_t key : ws.found_pairs) {
-    const int i = static_cast<int>(key >> 32), j = static_cast<int>(key & 0xffffffffu);
-    if (listed(ws.pair_i, ws.pair_j, i, j) || listed(ws.added.i, ws.added.j, i, j)) continue;
-    ws.added.i.push_back(i);
-    ws.added.j.push_back(j);
-    ws.added.distance.push_back(contact_distance(model, rule, i, j));
-    ws.has_neighbours[i] = ws.has_neighbours[j] = 1;
-  }
-  if (before > 0 && before < ws.added.i.size()) {  // the new ones merged into the earlier ones' order
-    std::vector<std::size_t>& order = ws.added_order;
-    order.resize(ws.added.i.size());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-    std::inplace_merge(order.begin(), order.begin() + before, order.end(), [&](std::size_t a, std::size_t b) {
-      return std::pair(ws.added.i[a], ws.added.j[a]) < std::pair(ws.added.i[b], ws.added.j[b]);
-    });
-    XpbdWorkspace::Selection& sorted = ws.added_sorted;
-    sorted.i.clear();
-    sorted.j.clear();
-    sorted.distance.clear();
-    for (std::size_t k : order) {
-      sorted.i.push_back(ws.added.i[k]);
-      sorted.j.push_back(ws.added.j[k]);
-      sorted.distance.push_back(ws.added.distance[k]);
-    }
-    std::swap(ws.added, sorted);
-  }
-  for (int i : ws.moving) ws.moved_mark[i] = 1;
+  add_found_pairs(model, rule, ws);
+  for (int i : ws.moving) ws.moved_mark[i] = entry_behind;
   ++ws.updates;
   return true;
 }
