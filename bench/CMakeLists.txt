@@ -18,6 +18,8 @@ add_bench_tool(clothsim-stage-bench stages_bench.cpp benchmark::benchmark)
 add_bench_tool(clothsim-stage-probe stage_probe.cpp CLI11::CLI11)
 # The scaled fold frame by frame: edges through triangles, stretch, speed.
 add_bench_tool(clothsim-fold-probe fold_probe.cpp CLI11::CLI11)
+# The minimum and median time of single steps, for comparing two builds on a noisy host.
+add_bench_tool(clothsim-substep-probe substep_probe.cpp CLI11::CLI11)
 # Crossings of the scaled fold against the point self-collision check's verdict.
 add_bench_tool(clothsim-crossings-probe crossings_probe.cpp CLI11::CLI11)
 

@@ -339,8 +339,8 @@ TEST(XpbdSweeps, EachColourGivesAPlainLoopsBits) {
         ClothState plain = state;
         for (int a = 0; a < model.particle_count; ++a) {
           if (fam.exists[a] == 0.0 || state.spring_alive[f][a] == 0.0f) continue;
-          const int x = a % 13, y = a / 13;
-          const int chain = fam.dy == 0 ? x / std::abs(fam.dx) : y / std::abs(fam.dy);
+          const int y = a / 13;
+          const int chain = fam.dy == 0 ? a / std::abs(fam.dx) : y / std::abs(fam.dy);
           if ((chain & 1) != colour) continue;
           const int b = static_cast<int>(a - fam.offset);
           Vec3 pa = plain.get(a), pb = plain.get(b);

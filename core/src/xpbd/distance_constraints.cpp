@@ -99,25 +99,42 @@ inline StepShares step_shares(double gain) { return {gain / (gain + 1.0), 2.0 * 
     project_spring(ax[q], ay[q], az[q], bx[q], by[q], bz[q], wa[q], wb[q], rest[q], alive[q], shares);
 }
 
-// The springs of one colour along a row (b = a - step, step 1 or 2), in
-// place: slot a's spring is this colour's where (a / step) is odd for
-// colour 1, even for colour 0, so the colour's springs are the runs of
-// `step` slots every 2 step slots, and each mass is an end of one of them
-// at most: any order of them gives the plain loop's bits.
+// The springs of one colour along rows (b = a - step, step 1 or 2) with
+// both ends in slots [begin, end), in place. Slot a's spring is this
+// colour's where (a / step) is odd for colour 1, even for colour 0,
+// counting slots over the whole cloth rather than within its row, so a
+// sweep of many short rows is one long loop. The colour's springs are the
+// runs of `step` slots every 2 step slots, and each mass is an end of one
+// of them at most: any order of them gives the plain loop's bits. A slot
+// at a row's start has no spring (alive 0) and moves nothing.
 template <int step>
-[[gnu::noinline]] void sweep_along_row(double* __restrict x, double* __restrict y, double* __restrict z,
-                                       const double* __restrict w, const double* __restrict rest,
-                                       const float* __restrict alive, StepShares shares, int width,
-                                       int colour) {
-  // the first slot a >= step with (a / step) & 1 == colour; the colour's
-  // springs at offset j in their runs are independent of those at other offsets
-  const int first = colour == 1 ? step : 2 * step;
-  for (int j = 0; j < step; ++j) {
-    for (int a = first + j; a < width; a += 2 * step) {
-      const int b = a - step;
+[[gnu::noinline]] void sweep_along_rows(double* __restrict x, double* __restrict y, double* __restrict z,
+                                        const double* __restrict w, const double* __restrict rest,
+                                        const float* __restrict alive, StepShares shares, int begin, int end,
+                                        int colour) {
+  // blocks of 2 step masses, the first `step` the b ends of the colour's
+  // run of `step` springs and the last `step` their a ends; a block's
+  // springs in one iteration, so the loop reads each mass once
+  const int period = 2 * step, phase = (colour + 1) * step % period;  // a block's start % period
+  int block = begin + ((phase - begin) % period + period) % period;
+  for (; block + period <= end; block += period)
+    for (int j = 0; j < step; ++j) {
+      const int a = block + step + j, b = block + j;
       project_spring(x[a], y[a], z[a], x[b], y[b], z[b], w[a], w[b], rest[a], alive[a], shares);
     }
+  for (int a = block + step; a < end; ++a) {  // a block cut short by the end
+    const int b = a - step;
+    project_spring(x[a], y[a], z[a], x[b], y[b], z[b], w[a], w[b], rest[a], alive[a], shares);
   }
+}
+
+// One colour of a family along rows over slots [begin, end).
+void sweep_along(int step, double* x, double* y, double* z, const double* w, const double* rest,
+                 const float* alive, StepShares shares, int begin, int end, int colour) {
+  if (step == 1)
+    sweep_along_rows<1>(x, y, z, w, rest, alive, shares, begin, end, colour);
+  else
+    sweep_along_rows<2>(x, y, z, w, rest, alive, shares, begin, end, colour);
 }
 
 }  // namespace
@@ -209,19 +226,18 @@ int sweep_family_colour(const ClothModel& model, const ConstraintGains& gains, C
   int far_past = 0;
   if (fam.dy == 0) {
     const int step = std::abs(fam.dx);
+    if (!limit_only) {  // the thread's rows in one loop
+      sweep_along(step, x, y, z, w, rest, alive, shares, row_begin * width, row_end * width, colour);
+      return 0;
+    }
     for (int row = row_begin; row < row_end; ++row) {
       const int a = row * width + step, b = row * width;
-      if (limit_only) {
-        if (!may_have_moved(row, row)) continue;
-        const int past = past_limit(x + a, y + a, z + a, x + b, y + b, z + b, limit_squared + a, width - step);
-        if (past == 0) continue;
-        far_past += past == 2;
-        mark(row, row);
-      }
-      if (step == 1)
-        sweep_along_row<1>(x + b, y + b, z + b, w + b, rest + b, alive + b, shares, width, colour);
-      else
-        sweep_along_row<2>(x + b, y + b, z + b, w + b, rest + b, alive + b, shares, width, colour);
+      if (!may_have_moved(row, row)) continue;
+      const int past = past_limit(x + a, y + a, z + a, x + b, y + b, z + b, limit_squared + a, width - step);
+      if (past == 0) continue;
+      far_past += past == 2;
+      mark(row, row);
+      sweep_along(step, x, y, z, w, rest, alive, shares, b, b + width, colour);
     }
     return far_past;
   }
