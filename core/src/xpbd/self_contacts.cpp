@@ -127,17 +127,37 @@ double contact_distance(const ClothModel& model, const XpbdContactRule& rule, in
 // diagonal is the margin (a cloth moving as a whole).
 bool moved_less_than(const ClothState& state, const Coords& at, double margin) {
   const int n = state.particle_count();
+  const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
+  const double *x0 = at[0].data(), *y0 = at[1].data(), *z0 = at[2].data();
+  // the farthest move and the displacements' box, each over `lanes`
+  // interleaved masses then joined, so the loop runs in vectors; a max or
+  // min as `a < b ? b : a` drops a NaN as the mass-by-mass loop did
+  constexpr int lanes = 8;
+  double far2[lanes] = {}, lo[3][lanes] = {}, hi[3][lanes] = {};
+  const auto take = [&](int i, int l) {
+    const double m[3] = {x[i] - x0[i], y[i] - y0[i], z[i] - z0[i]};
+    const double d2 = m[0] * m[0] + m[1] * m[1] + m[2] * m[2];
+    far2[l] = far2[l] < d2 ? d2 : far2[l];
+    for (int axis = 0; axis < 3; ++axis) {
+      lo[axis][l] = m[axis] < lo[axis][l] ? m[axis] : lo[axis][l];
+      hi[axis][l] = hi[axis][l] < m[axis] ? m[axis] : hi[axis][l];
+    }
+  };
+  int i = 0;
+  for (; i + lanes <= n; i += lanes)
+    for (int l = 0; l < lanes; ++l) take(i + l, l);
+  for (int l = 0; i < n; ++i, ++l) take(i, l);
   double farthest2 = 0.0;
-  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
-  for (int i = 0; i < n; ++i) {
-    const Vec3 moved(state.position[0][i] - at[0][i], state.position[1][i] - at[1][i],
-                     state.position[2][i] - at[2][i]);
-    farthest2 = std::max(farthest2, moved.squaredNorm());
-    lo = lo.cwiseMin(moved);
-    hi = hi.cwiseMax(moved);
+  Vec3 low = Vec3::Zero(), high = Vec3::Zero();
+  for (int l = 0; l < lanes; ++l) {
+    farthest2 = std::max(farthest2, far2[l]);
+    for (int axis = 0; axis < 3; ++axis) {
+      low[axis] = std::min(low[axis], lo[axis][l]);
+      high[axis] = std::max(high[axis], hi[axis][l]);
+    }
   }
   // NaN compares false: an unusable state rebuilds (and the stepper reports it)
-  return 4.0 * farthest2 <= margin * margin || (hi - lo).squaredNorm() <= margin * margin;
+  return 4.0 * farthest2 <= margin * margin || (high - low).squaredNorm() <= margin * margin;
 }
 
 XpbdWorkspace::SearchBasis search_basis(const ClothModel& model, const XpbdContactRule& rule) {
