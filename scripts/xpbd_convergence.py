@@ -5,12 +5,13 @@ import json, sys, numpy as np
 import os
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 import clothsim
+clothsim_default = 8  # the xpbd solver's substeps for the seed scenes (xpbd_min_substeps)
 for name in ('pinned2', 'pinned4', 'sphere'):
     base = json.load(open(os.path.join(root, 'scene', name + '.json')))
     v = clothsim.load(dict(base)); v.run(360); pv = v.positions
-    for steps in (5, 10, 20, 30, 60):
+    for steps in (5, 8, 10, 20, 30, 60):
         d = dict(base); d['solver'] = 'xpbd'
-        if steps != 10:
+        if steps != clothsim_default:
             d['simulation_steps'] = steps
             d['cloth'] = dict(base['cloth'])
             keep = 1 - base['cloth']['damping'] / 100

@@ -410,15 +410,15 @@ TEST(XpbdSolver, FreeFallFollowsItsIntegratorsClosedForm) {
   Sim run(s);
   const Vec3 start = run.state.get(77);
   run.frames(90);  // one second
-  // the damping is the scene's 0.2% per step of the verlet solver's 30 a frame, over 10 substeps
-  const double keep = std::pow(1.0 - s.params.damping / 100.0, 3.0), h = s.params.dt(),
+  // the damping is the scene's 0.2% per step of the verlet solver's 30 a frame, over 8 substeps
+  const double keep = std::pow(1.0 - s.params.damping / 100.0, 30.0 / 8.0), h = s.params.dt(),
                g = s.params.gravity.y();
   double v = 0.0, fall = 0.0;
   for (std::uint64_t k = 0; k < run.state.step_count; ++k) {
     v = keep * v + g * h * h;
     fall += v;
   }
-  EXPECT_EQ(run.state.step_count, 900u);
+  EXPECT_EQ(run.state.step_count, 720u);
   EXPECT_NEAR(run.state.get(77).y(), start.y() + fall, 1e-9);
   EXPECT_NEAR(run.state.get(77).x(), start.x(), 1e-9);
   // the damping keeps it short of 1/2 g t^2 = 4.9 m
@@ -594,10 +594,10 @@ TEST(XpbdScene, SolverKeyPicksTheSolverAndItsDefaultSteps) {
 }
 
 // A substep moves a mass at 4 m/s at most max_move = distance / 2: 4 / 90
-// = 0.0444 m a frame over max_move, rounded up, at least 10.
+// = 0.0444 m a frame over max_move, rounded up, at least 8.
 TEST(XpbdScene, FineAndThinClothsGetMoreDefaultSubsteps) {
-  ClothSpec cloth;  // 1 m, 50 x 50, thickness 0.0095: distance 0.019, max_move 0.0095: 4.7 -> 10
-  EXPECT_EQ(xpbd_default_substeps(cloth, 90), 10);
+  ClothSpec cloth;  // 1 m, 50 x 50, thickness 0.0095: distance 0.019, max_move 0.0095: 4.7 -> 8
+  EXPECT_EQ(xpbd_default_substeps(cloth, 90), 8);
   cloth.num_width_points = cloth.num_height_points = 200;
   cloth.thickness = 0.0095 * 50 / 200;  // distance 2 thickness = 0.00475 (0.9 / 199 = 0.00452 is less)
   EXPECT_EQ(xpbd_default_substeps(cloth, 90), 19);  // 0.0444 / 0.002375 = 18.7

@@ -22,7 +22,12 @@ int default_simulation_steps(Solver solver, const ClothSpec& cloth, int frames_p
 
 double SimParams::velocity_kept_per_step() const {
   const double keep = 1.0 - damping / 100.0;
-  return simulation_steps == damping_steps ? keep : std::pow(keep, static_cast<double>(damping_steps) / simulation_steps);
+  if (simulation_steps == damping_steps) return keep;
+  // in long double: glibc's double pow picks an FMA variant by processor, one
+  // ulp apart at some exponents (0.998^3.75), which would make the bits depend on
+  // the machine; the long double one is the same code on every x86-64 processor
+  const long double exponent = static_cast<long double>(damping_steps) / simulation_steps;
+  return static_cast<double>(std::pow(static_cast<long double>(keep), exponent));
 }
 
 bool SimParams::spring_type_enabled(int type) const {

@@ -20,7 +20,7 @@ namespace clothsim {
 // xpbd_reference_speed moves at most the contact rule's max_move in one
 // substep, so a fine or thin cloth gets more (docs/solvers.md has the
 // quality they give).
-inline constexpr int xpbd_min_substeps = 10;
+inline constexpr int xpbd_min_substeps = 8;
 inline constexpr double xpbd_reference_speed = 4.0;  // m/s: a fall of 0.8 m
 int xpbd_default_substeps(const ClothSpec& cloth, int frames_per_sec);
 
