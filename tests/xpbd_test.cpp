@@ -18,6 +18,7 @@
 #include "clothsim/stage_team.h"
 #include "clothsim/step.h"
 #include "expect_vec3.h"
+#include "portable_pow.h"
 #include "test_support.h"
 #include "xpbd/distance_constraints.h"
 #include "xpbd/self_contacts.h"
@@ -591,6 +592,20 @@ TEST(XpbdScene, SolverKeyPicksTheSolverAndItsDefaultSteps) {
   EXPECT_EQ(u.params.simulation_steps, 30);
   use_solver(u, Solver::xpbd);
   EXPECT_EQ(u.params.simulation_steps, xpbd_min_substeps);
+}
+
+// The damping's conversion to the substep: within 16 ulps of std::pow for
+// the shares a scene keeps per step (0.5 to 1, damping up to 50%), within
+// 1e-13 of it below (the error of ln x grows with y ln x), exact at the ends.
+TEST(XpbdScene, PortablePowIsWithinAFewUlpsOfPow) {
+  for (double x = 0.001; x <= 1.0; x += 0.00731)
+    for (double y : {0.01, 0.1, 0.5, 1.0 / 3.0, 1.5, 30.0 / 19.0, 3.75, 7.0, 30.0}) {
+      const double ulps = x >= 0.5 ? 16.0 * std::numeric_limits<double>::epsilon() : 1e-13;
+      EXPECT_NEAR(portable_pow(x, y), std::pow(x, y), ulps * std::pow(x, y)) << x << " ^ " << y;
+    }
+  EXPECT_EQ(portable_pow(0.998, 0.0), 1.0);
+  EXPECT_EQ(portable_pow(1.0, 3.75), 1.0);
+  EXPECT_EQ(portable_pow(0.0, 3.75), 0.0);
 }
 
 // A substep moves a mass at 4 m/s at most max_move = distance / 2: 4 / 90

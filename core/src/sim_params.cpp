@@ -5,6 +5,7 @@
 
 #include "clothsim/errors.h"
 #include "clothsim/xpbd.h"
+#include "portable_pow.h"
 
 namespace clothsim {
 
@@ -23,11 +24,8 @@ int default_simulation_steps(Solver solver, const ClothSpec& cloth, int frames_p
 double SimParams::velocity_kept_per_step() const {
   const double keep = 1.0 - damping / 100.0;
   if (simulation_steps == damping_steps) return keep;
-  // in long double: glibc's double pow picks an FMA variant by processor, one
-  // ulp apart at some exponents (0.998^3.75), which would make the bits depend on
-  // the machine; the long double one is the same code on every x86-64 processor
-  const long double exponent = static_cast<long double>(damping_steps) / simulation_steps;
-  return static_cast<double>(std::pow(static_cast<long double>(keep), exponent));
+  // the same bits on every processor and in the browser (portable_pow.h)
+  return portable_pow(keep, static_cast<double>(damping_steps) / simulation_steps);
 }
 
 bool SimParams::spring_type_enabled(int type) const {
