@@ -328,7 +328,10 @@ TEST(XpbdSweeps, EachColourGivesAPlainLoopsBits) {
     start.set(
         i, start.get(i) * 1.08 + Vec3(0.003 * std::sin(i), 0.002 * std::cos(3 * i), 0.004 * std::sin(7 * i)));
   for (int i = 4 * 13; i < 7 * 13; ++i) start.set(i, model.rest_position[i]);  // rows 4-6 at rest
-  start.spring_alive[2][40] = 0.0f;                                            // one torn spring
+  for (int i = 7 * 13; i < 10 * 13;
+       ++i)  // rows 7-9 stretched along x 30%: every spring along them past the limit
+    start.set(i, Vec3(0.5 + 1.3 * (start.get(i).x() - 0.5), start.get(i).y(), start.get(i).z()));
+  start.spring_alive[2][40] = 0.0f;  // one torn spring
   const sweeps::ConstraintGains compliant = sweeps::constraint_gains(model, s.params);
   const sweeps::ConstraintGains limit_only{};
   for (const sweeps::ConstraintGains& gains : {compliant, limit_only}) {
@@ -350,9 +353,12 @@ TEST(XpbdSweeps, EachColourGivesAPlainLoopsBits) {
           plain.set(a, pa);
           plain.set(b, pb);
         }
+        // in two shares, as two threads take them, cut at an odd row (its
+        // first slot odd: a colour's run of two slots may start before it)
         const sweeps::RowSpan rows = sweeps::family_rows(model, f);
         const ClothState before = state;
-        sweeps::sweep_family_colour(model, gains, state, f, colour, rows.begin, rows.end);
+        sweeps::sweep_family_colour(model, gains, state, f, colour, rows.begin, 5);
+        sweeps::sweep_family_colour(model, gains, state, f, colour, 5, rows.end);
         for (int i = 0; i < model.particle_count; ++i) {
           ASSERT_EQ(state.get(i), plain.get(i))
               << "family " << f << " colour " << colour << " mass " << i << " gain " << gains.gain;

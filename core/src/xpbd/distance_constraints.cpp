@@ -117,6 +117,11 @@ template <int step>
   // springs in one iteration, so the loop reads each mass once
   const int period = 2 * step, phase = (colour + 1) * step % period;  // a block's start % period
   int block = begin + ((phase - begin) % period + period) % period;
+  // a block begun before `begin`: its springs whose b ends lie in [begin, end)
+  for (int a = std::max(block - step, begin + step); a < std::min(block, end); ++a) {
+    const int b = a - step;
+    project_spring(x[a], y[a], z[a], x[b], y[b], z[b], w[a], w[b], rest[a], alive[a], shares);
+  }
   for (; block + period <= end; block += period)
     for (int j = 0; j < step; ++j) {
       const int a = block + step + j, b = block + j;
