@@ -267,13 +267,5 @@ int sweep_family_colour(const ClothModel& model, const ConstraintGains& gains, C
   return far_past;
 }
 
-void sweep_all_families(const ClothModel& model, const ConstraintGains& gains, ClothState& state) {
-  for (int f = 0; f < spring_family_count; ++f) {
-    const RowSpan rows = family_rows(model, f);
-    for (int colour = 0; colour < 2; ++colour)
-      sweep_family_colour(model, gains, state, f, colour, rows.begin, rows.end);
-  }
-}
-
 }  // namespace xpbd
 CLOTHSIM_SIMD_END

@@ -56,8 +56,5 @@ void make_tethers(const ClothModel& model, XpbdWorkspace& ws);
 // Masses [begin, end) pulled back within their tethers (the pins do not move).
 void pull_tethers(ClothState& state, const XpbdWorkspace& ws, int begin, int end);
 
-// Every family, both colours, all rows, on the calling thread.
-void sweep_all_families(const ClothModel& model, const ConstraintGains& gains, ClothState& state);
-
 }  // namespace xpbd
 CLOTHSIM_SIMD_END
