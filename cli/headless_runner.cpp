@@ -144,6 +144,7 @@ int run_headless(const HeadlessOptions& o, std::ostream& out, std::ostream& prog
     summary["xpbd"] = {{"neighbour_builds", ws->xpbd.builds},
                        {"neighbour_searches", ws->xpbd.searches},
                        {"neighbour_updates", ws->xpbd.updates},
+                       {"candidate_mends", ws->xpbd.mends},
                        {"neighbour_pairs", ws->xpbd.pair_i.size() + ws->xpbd.added.i.size()}};
   const StepProfile& prof = ws->profile;
   summary["stage_ms_per_step"] = {

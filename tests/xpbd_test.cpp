@@ -198,7 +198,6 @@ TEST(XpbdNeighbours, ListsFromASearchWithSlackAreTheListsOfANewSearch) {
   EXPECT_EQ(reused.has_neighbours, fresh.has_neighbours);
   EXPECT_EQ(reused.searches, 1u);
   EXPECT_EQ(reused.builds, 2u);
-  EXPECT_EQ(xpbd::search_slack(state, reused, rule), rule.slack);  // nothing moved since the list
   XpbdContactRule wider = rule;
   wider.distance *= 1.5;
   EXPECT_FALSE(xpbd::candidates_still_valid(model, state, wider, reused));
@@ -206,7 +205,73 @@ TEST(XpbdNeighbours, ListsFromASearchWithSlackAreTheListsOfANewSearch) {
             state.get(7) + Vec3(0.75 * rule.slack, 0.0, 0.0));  // 7 and 9: 1.5 slack relative to each other
   state.set(9, state.get(9) - Vec3(0.75 * rule.slack, 0.0, 0.0));
   EXPECT_FALSE(xpbd::candidates_still_valid(model, state, rule, reused));
-  EXPECT_EQ(xpbd::search_slack(state, reused, rule), 0.0);  // a frame like this one would not reuse them
+}
+
+// A search reaching the slack farther, then masses moved past half the
+// slack in three mends (every mass a little first; one mass onto a mass of
+// the same mend, one onto a mass mended before, and a mended mass moved
+// again): after each mend the list made from the candidates is the list a
+// new search finds. Too many masses moved, or a search without slack, is
+// left to a search.
+TEST(XpbdNeighbours, MendedCandidatesGiveTheListsOfANewSearch) {
+  const ClothModel model = neighbour_test_cloth();
+  ClothState state = model.initial_state();
+  const XpbdContactRule rule = xpbd_contact_rule(model);
+  const int n = model.particle_count;
+  for (int i = 0; i < n; ++i)
+    state.set(i, 0.08 * Vec3(std::sin(1.3 * i), std::cos(2.1 * i), std::sin(0.7 * i + 1)));
+  XpbdWorkspace ws;
+  xpbd::build_neighbours(model, state, rule, ws, rule.slack);
+  for (int i = 0; i < n; ++i)  // every mass up to a quarter of the slack
+    state.set(i, state.get(i) + 0.25 / std::sqrt(3.0) * rule.slack *
+                                    Vec3(std::sin(5.1 * i), std::cos(3.7 * i), std::sin(2.3 * i + 2)));
+  struct Moves {
+    std::vector<int> masses;
+    int onto, next_to;
+  };
+  const Moves moves[] = {{{3, 40, 41, 77, 150}, 3, 150}, {{41, 90, 151, 200}, 90, 40}, {{3, 12, 41}, 12, 77}};
+  for (const Moves& m : moves) {
+    for (int i : m.masses)
+      state.set(i, state.get(i) + Vec3(1.5 * rule.slack, -0.5 * rule.slack, 0.25 * rule.slack * (i % 3)));
+    state.set(m.onto, state.get(m.next_to) + Vec3(0.0, 0.5 * rule.distance, 0.0));
+    ASSERT_FALSE(xpbd::candidates_still_valid(model, state, rule, ws));
+    ASSERT_TRUE(xpbd::mend_candidates(model, state, rule, ws));
+    EXPECT_TRUE(xpbd::candidates_still_valid(model, state, rule, ws));
+    xpbd::select_pairs(model, state, rule, ws);
+    XpbdWorkspace fresh;
+    xpbd::build_neighbours(model, state, rule, fresh);
+    ASSERT_GT(fresh.pair_i.size(), 500u);
+    EXPECT_EQ(ws.pair_i, fresh.pair_i);
+    EXPECT_EQ(ws.pair_j, fresh.pair_j);
+    EXPECT_EQ(ws.pair_distance, fresh.pair_distance);
+    EXPECT_EQ(ws.has_neighbours, fresh.has_neighbours);
+    // a mended mass's candidates are those within the search's reach at the candidates_at
+    const double reach = rule.distance + rule.margin + rule.slack;
+    for (int i : m.masses)
+      for (std::size_t k = ws.pair_start[i]; k < ws.pair_start[i + 1]; ++k) {
+        const int j = ws.candidate_j[k];
+        const Vec3 d(ws.candidates_at[0][i] - ws.candidates_at[0][j],
+                     ws.candidates_at[1][i] - ws.candidates_at[1][j],
+                     ws.candidates_at[2][i] - ws.candidates_at[2][j]);
+        EXPECT_LT(d.norm(), reach) << i << " " << j;
+      }
+  }
+  EXPECT_EQ(ws.mends, 3u);
+  EXPECT_EQ(ws.searches, 1u);
+  // mended candidates: the next search reaches the slack mid-frame too
+  EXPECT_EQ(xpbd::search_slack(state, ws, rule, false), rule.slack);
+  ClothState far = state;  // every mass moved: a search costs less
+  for (int i = 0; i < n; ++i) far.set(i, far.get(i) + Vec3(0.0, 0.0, i % 2 ? rule.slack : -rule.slack));
+  EXPECT_FALSE(xpbd::mend_candidates(model, far, rule, ws));
+  XpbdWorkspace no_slack;
+  xpbd::build_neighbours(model, state, rule, no_slack);
+  state.set(3, state.get(3) + Vec3(1.5 * rule.slack, 0.0, 0.0));
+  EXPECT_FALSE(xpbd::mend_candidates(model, state, rule, no_slack));
+  EXPECT_EQ(xpbd::search_slack(state, no_slack, rule, false), 0.0);  // none mended since its search
+  EXPECT_EQ(xpbd::search_slack(state, no_slack, rule, true), 0.0);   // a mass moved 1.5 slack since the list
+  state.set(3, state.get(3) - Vec3(1.5 * rule.slack, 0.0, 0.0));
+  EXPECT_EQ(xpbd::search_slack(state, no_slack, rule, true),
+            rule.slack);  // nothing since: a frame reaches it
 }
 
 // Whether (i, j) is listed, in the list's own pairs or the pairs updates added.

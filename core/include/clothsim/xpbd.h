@@ -92,6 +92,20 @@ struct XpbdWorkspace {
   } candidate_basis;
   bool searched = false;
   std::uint64_t searches = 0;  // grid searches since the workspace was made
+  // Candidates mended since the search (mend_candidates, self_contacts.h):
+  // the masses whose candidates were found again at a candidates_at of
+  // their own (their grid entries are behind), marked per mass, and the
+  // same masses as (cell << 32 | mass) in order, looked up by cell.
+  std::vector<int> mended;
+  std::vector<std::uint8_t> mended_mark;
+  std::vector<std::uint64_t> mended_by_cell;
+  std::uint64_t mends = 0;            // candidates mended since the workspace was made
+  std::uint64_t mends_at_search = 0;  // mends before the last search
+  // a mend's masses, the pairs it found, and the candidates it merges into
+  std::vector<int> mending;
+  std::vector<std::uint64_t> mend_pairs;
+  std::vector<int> merged_j;
+  std::vector<std::size_t> merged_start;
   // the grid behind the search: a box of cells around the cloth, the masses
   // sorted by cell (the z cells of one x, y column in a row), each entry
   // with its own copy of the position so a cell's masses are read in a row

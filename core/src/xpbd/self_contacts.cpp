@@ -177,8 +177,10 @@ bool candidates_still_valid(const ClothModel& model, const ClothState& state, co
          moved_less_than(state, ws.candidates_at, ws.candidate_slack);
 }
 
-double search_slack(const ClothState& state, const XpbdWorkspace& ws, const XpbdContactRule& rule) {
-  return ws.built && moved_less_than(state, ws.built_at, rule.slack) ? rule.slack : 0.0;
+double search_slack(const ClothState& state, const XpbdWorkspace& ws, const XpbdContactRule& rule,
+                    bool frame_start) {
+  const bool settling = frame_start && ws.built && moved_less_than(state, ws.built_at, rule.slack);
+  return settling || ws.mends > ws.mends_at_search ? rule.slack : 0.0;
 }
 
 void place_cells(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, double slack,
@@ -195,6 +197,8 @@ void place_cells(const ClothModel& model, const ClothState& state, const XpbdCon
   ws.has_neighbours.resize(n);
   ws.moved_since_grid.clear();  // a new grid: no entry behind
   ws.moved_mark.assign(n, 0);
+  ws.mended.clear();
+  ws.mended_mark.assign(n, 0);
   for (int axis = 0; axis < 3; ++axis) {
     ws.entry_position[axis].resize(n);
     ws.candidates_at[axis].resize(n);
@@ -334,6 +338,7 @@ void order_pairs(XpbdWorkspace& ws, int begin, int end) {
 
 void finish_search(XpbdWorkspace& ws) {
   ws.searched = true;
+  ws.mends_at_search = ws.mends;
   ws.grid_fresh = true;
   ++ws.searches;
 }
@@ -544,6 +549,125 @@ bool update_neighbours(const ClothModel& model, const ClothState& state, const X
   add_found_pairs(model, rule, ws);
   for (int i : ws.moving) ws.moved_mark[i] = entry_behind;
   ++ws.updates;
+  return true;
+}
+
+namespace {
+
+// mended_mark's values: a mass mended since the search, and one of the mend under way.
+constexpr std::uint8_t mended_earlier = 1, mending_now = 2;
+
+std::uint32_t cell_index(const XpbdWorkspace& ws, const std::array<std::uint32_t, 3>& c) {
+  return (c[0] * ws.grid_cells[1] + c[1]) * ws.grid_cells[2] + c[2];
+}
+
+Vec3 candidate_position(const XpbdWorkspace& ws, int i) {
+  return {ws.candidates_at[0][i], ws.candidates_at[1][i], ws.candidates_at[2][i]};
+}
+
+// The candidates of mended mass i at its new candidates_at, into
+// ws.mend_pairs (i < j or j < i, each as (lo << 32 | hi)): the grid's
+// entries around it but for the mended masses (their entries are behind),
+// then the mended masses in the cells around it.
+void find_candidates_again(const ClothModel& model, XpbdWorkspace& ws, double reach2, int i) {
+  const int width = model.num_width_points;
+  const Vec3 p = candidate_position(ws, i);
+  const auto add = [&](int j) {
+    if (j == i || grid_neighbours(i, j, width)) return;
+    ws.mend_pairs.push_back(static_cast<std::uint64_t>(std::min(i, j)) << 32 |
+                            static_cast<std::uint32_t>(std::max(i, j)));
+  };
+  std::array<std::uint32_t, 3> c;
+  if (!clamped_cell(ws, p, c)) return;
+  const std::uint32_t nx = ws.grid_cells[0], ny = ws.grid_cells[1], nz = ws.grid_cells[2];
+  const std::uint32_t z_first = c[2] == 0 ? 0 : c[2] - 1, z_last = std::min(c[2] + 1, nz - 1);
+  for (std::uint32_t ax = c[0] == 0 ? 0 : c[0] - 1; ax <= std::min(c[0] + 1, nx - 1); ++ax)
+    for (std::uint32_t ay = c[1] == 0 ? 0 : c[1] - 1; ay <= std::min(c[1] + 1, ny - 1); ++ay) {
+      const std::uint32_t base = (ax * ny + ay) * nz;
+      for (std::uint32_t e = ws.cell_start[base + z_first]; e < ws.cell_start[base + z_last + 1]; ++e) {
+        const int j = static_cast<int>(ws.cell_entries[e]);
+        if (ws.mended_mark[j] != 0) continue;
+        const double dx = p.x() - ws.entry_position[0][e], dy = p.y() - ws.entry_position[1][e],
+                     dz = p.z() - ws.entry_position[2][e];
+        if (dx * dx + dy * dy + dz * dz < reach2) add(j);
+      }
+      // the mended masses in these cells: keys from (base + z_first) << 32 on
+      const auto first = std::lower_bound(ws.mended_by_cell.begin(), ws.mended_by_cell.end(),
+                                          static_cast<std::uint64_t>(base + z_first) << 32);
+      for (auto it = first; it != ws.mended_by_cell.end() && (*it >> 32) <= base + z_last; ++it) {
+        const int j = static_cast<int>(*it & 0xffffffffu);
+        const Vec3 d = p - candidate_position(ws, j);
+        if (d.x() * d.x() + d.y() * d.y() + d.z() * d.z() < reach2) add(j);
+      }
+    }
+}
+
+}  // namespace
+
+bool mend_candidates(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
+                     XpbdWorkspace& ws) {
+  if (!ws.searched || !(ws.candidate_slack > 0.0) || ws.candidate_basis != search_basis(model, rule))
+    return false;
+  const int n = model.particle_count;
+  const double half2 = 0.25 * ws.candidate_slack * ws.candidate_slack;
+  // the masses more than slack / 2 from their candidates_at (a position
+  // that is not finite moved), and how many of them for the first time since the search
+  ws.mending.clear();
+  std::size_t first_time = 0;
+  for (int i = 0; i < n; ++i) {
+    if ((state.get(i) - candidate_position(ws, i)).squaredNorm() <= half2) continue;
+    ws.mending.push_back(i);
+    first_time += ws.mended_mark[i] == 0;
+  }
+  // past an eighth of the masses a search costs less
+  const std::size_t most = std::max<std::size_t>(64, static_cast<std::size_t>(n) / 8);
+  if (ws.mended.size() + first_time > most) return false;
+  for (int i : ws.mending) {
+    if (ws.mended_mark[i] == 0) ws.mended.push_back(i);
+    ws.mended_mark[i] = mending_now;
+    for (int axis = 0; axis < 3; ++axis) ws.candidates_at[axis][i] = state.position[axis][i];
+  }
+  ws.mended_by_cell.clear();
+  for (int j : ws.mended) {
+    std::array<std::uint32_t, 3> c;
+    if (!clamped_cell(ws, candidate_position(ws, j), c)) continue;  // near nothing
+    ws.mended_by_cell.push_back(static_cast<std::uint64_t>(cell_index(ws, c)) << 32 |
+                                static_cast<std::uint32_t>(j));
+  }
+  std::sort(ws.mended_by_cell.begin(), ws.mended_by_cell.end());
+  const double reach = rule.distance + rule.margin + ws.candidate_slack;
+  ws.mend_pairs.clear();
+  for (int i : ws.mending) find_candidates_again(model, ws, reach * reach, i);
+  std::sort(ws.mend_pairs.begin(), ws.mend_pairs.end());
+  ws.mend_pairs.erase(std::unique(ws.mend_pairs.begin(), ws.mend_pairs.end()), ws.mend_pairs.end());
+  // each i's candidates again: the pairs of a mass of this mend are the
+  // ones it found (the others' pairs with it left out), merged in j order
+  ws.merged_start.resize(n + 1);
+  ws.merged_j.clear();
+  ws.merged_j.reserve(ws.candidate_j.size() + ws.mend_pairs.size());
+  std::size_t k = 0;
+  for (int i = 0; i < n; ++i) {
+    ws.merged_start[i] = ws.merged_j.size();
+    const bool mending = ws.mended_mark[i] == mending_now;
+    const int *j = ws.candidate_j.data() + ws.pair_start[i],
+              *j_end = ws.candidate_j.data() + ws.pair_start[i + 1];
+    if (mending) j = j_end;
+    const auto keep_up_to = [&](int limit) {
+      for (; j < j_end && *j < limit; ++j)
+        if (ws.mended_mark[*j] != mending_now) ws.merged_j.push_back(*j);
+    };
+    for (; k < ws.mend_pairs.size() && static_cast<int>(ws.mend_pairs[k] >> 32) == i; ++k) {
+      const int found = static_cast<int>(ws.mend_pairs[k] & 0xffffffffu);
+      keep_up_to(found);
+      ws.merged_j.push_back(found);
+    }
+    keep_up_to(std::numeric_limits<int>::max());
+  }
+  ws.merged_start[n] = ws.merged_j.size();
+  std::swap(ws.merged_start, ws.pair_start);
+  std::swap(ws.merged_j, ws.candidate_j);
+  for (int i : ws.mending) ws.mended_mark[i] = mended_earlier;
+  ++ws.mends;
   return true;
 }
 

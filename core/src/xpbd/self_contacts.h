@@ -20,11 +20,14 @@ bool neighbours_still_valid(const ClothState& state, const XpbdWorkspace& ws, co
 bool candidates_still_valid(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
                             const XpbdWorkspace& ws);
 
-// How much farther a frame's search reaches: the rule's slack where no two
-// masses closed in by more than it since the last list (a cloth at rest or
-// nearly), so a frame like the last would make its list from the
-// candidates; none otherwise, where the wider search would not pay.
-double search_slack(const ClothState& state, const XpbdWorkspace& ws, const XpbdContactRule& rule);
+// How much farther a search reaches: the rule's slack where the last
+// search's candidates were mended (mend_candidates), or at a frame's start
+// where no two masses closed in by more than it since the last list (a
+// cloth at rest or nearly), so later lists come from its candidates; none
+// otherwise: while most masses move (a fold falling onto itself) the
+// candidates would not be mended and the wider search would not pay.
+double search_slack(const ClothState& state, const XpbdWorkspace& ws, const XpbdContactRule& rule,
+                    bool frame_start);
 
 // Searches the grid for the candidates at the state's positions, reaching
 // `slack` farther, and makes the list from them. On one thread; a team
@@ -72,6 +75,18 @@ Range selection_share(const XpbdWorkspace& ws, int thread, int threads);
 void select_share(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws,
                   int thread, Range masses);
 void join_selections(const ClothState& state, XpbdWorkspace& ws, int threads);
+
+// The candidates mended where they stop holding (candidates_still_valid):
+// each mass more than slack / 2 from its candidates_at gets its candidates
+// found again at its position now, its own candidates_at, on the search's
+// grid and among the masses mended before; the others keep theirs. A pair
+// not among the candidates is then still farther apart than the search's
+// reach at the two masses' candidates_at, so a list made from them is again
+// the list a search finds. On one thread. False, leaving them for a search,
+// where the search reached no slack, the rule changed or too many masses
+// moved since the search.
+bool mend_candidates(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
+                     XpbdWorkspace& ws);
 
 // The list brought up to date mid-frame, when it no longer holds
 // (neighbours_still_valid): each mass that moved more than margin / 2

@@ -44,15 +44,18 @@ struct XpbdContext {
 // The neighbour list at the state's positions, made from the candidates
 // of the last search while they hold, else from a new one by the whole team
 // (self_contacts.h's steps): the list a search at this state finds,
-// whatever the thread count. A frame's search may reach a slack farther
-// (search_slack), one mid-frame does not.
+// whatever the thread count. Candidates that stop holding are mended where
+// few masses moved, else searched for again, reaching a slack farther
+// where mends may follow (search_slack).
 void make_neighbour_list(const XpbdContext& c, StageTeam& team, bool frame_start) {
   XpbdWorkspace& xws = c.ws.xpbd;
   const int n = c.model.particle_count;
   team.serial([&] {
-    c.search = !contacts::candidates_still_valid(c.model, c.state, c.rule, xws);
-    c.slack = c.search && frame_start ? contacts::search_slack(c.state, xws, c.rule) : 0.0;
-    if (xws.thread_selected.size() < static_cast<std::size_t>(team.size())) xws.thread_selected.resize(team.size());
+    c.search = !contacts::candidates_still_valid(c.model, c.state, c.rule, xws) &&
+               !contacts::mend_candidates(c.model, c.state, c.rule, xws);
+    c.slack = c.search ? contacts::search_slack(c.state, xws, c.rule, frame_start) : 0.0;
+    if (xws.thread_selected.size() < static_cast<std::size_t>(team.size()))
+      xws.thread_selected.resize(team.size());
     c.next_chunk = 0;
   });
   if (c.search) {
