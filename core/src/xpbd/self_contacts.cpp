@@ -7,8 +7,11 @@
 
 namespace clothsim {
 
-bool xpbd_contact(Vec3& pi, Vec3& pj, const Vec3& pi0, const Vec3& pj0, double wi, double wj, double distance,
-                  double friction) {
+namespace {
+
+// xpbd_contact() itself, inlined into the list's loop (project_pairs).
+[[gnu::always_inline]] inline bool contact(Vec3& pi, Vec3& pj, const Vec3& pi0, const Vec3& pj0, double wi,
+                                           double wj, double distance, double friction) {
   const double n_free = wi + wj;
   if (n_free == 0.0) return false;
   const Vec3 d = pi - pj;
@@ -25,6 +28,13 @@ bool xpbd_contact(Vec3& pi, Vec3& pj, const Vec3& pi0, const Vec3& pj0, double w
   pi -= (wi / n_free) * friction * tangential;
   pj += (wj / n_free) * friction * tangential;
   return true;
+}
+
+}  // namespace
+
+bool xpbd_contact(Vec3& pi, Vec3& pj, const Vec3& pi0, const Vec3& pj0, double wi, double wj, double distance,
+                  double friction) {
+  return contact(pi, pj, pi0, pj0, wi, wj, distance, friction);
 }
 
 namespace {
@@ -686,7 +696,7 @@ void project_pairs(const ClothModel& model, ClothState& state, const std::vector
     const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j], reach = dist[k];
     if (dx * dx + dy * dy + dz * dz > (1.0 + 1e-9) * (reach * reach)) continue;
     Vec3 a = state.get(i), b = state.get(j);
-    if (xpbd_contact(a, b, state.get_last(i), state.get_last(j), w[i], w[j], reach, friction)) {
+    if (contact(a, b, state.get_last(i), state.get_last(j), w[i], w[j], reach, friction)) {
       state.set(i, a);
       state.set(j, b);
     }
