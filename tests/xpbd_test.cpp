@@ -642,6 +642,28 @@ TEST(XpbdSolver, OneTwoAndThreeThreadsGiveTheSameBits) {
   }
 }
 
+// The seed's fold settling (its candidates mended where the pile creeps,
+// from about 3.5 s on): one and two threads give the same bits, and no
+// edge passes through a triangle.
+TEST(XpbdSolver, MendedCandidatesKeepTheBitsAndTheLayersApart) {
+  std::uint64_t hashes[2];
+  for (int threads = 1; threads <= 2; ++threads) {
+    Sim run(as_xpbd(shipped_scene("selfCollision.json")));
+    run.options.threads = threads;
+    run.seconds(3.0);
+    const std::uint64_t mends = run.ws.xpbd.mends;
+    int worst = 0;
+    for (int frame = 0; frame < 135; ++frame) {
+      run.frames(1);
+      worst = std::max(worst, count_edges_through_triangles(run.model, run.state));
+    }
+    EXPECT_GT(run.ws.xpbd.mends, mends + 20) << threads;
+    EXPECT_EQ(worst, 0) << threads;
+    hashes[threads - 1] = state_hash(run.state);
+  }
+  EXPECT_EQ(hashes[0], hashes[1]);
+}
+
 // pinned2.json's text with `keys` added at the top level
 Scene pinned2_with(const std::string& keys, const std::string& source = "inline.json") {
   std::ifstream in(test::scene_dir() / "pinned2.json");
