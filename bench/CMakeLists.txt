@@ -28,3 +28,10 @@ add_bench_tool(clothsim-crossings-probe crossings_probe.cpp CLI11::CLI11)
 add_executable(clothsim-machine-probe machine_probe.cpp)
 target_link_libraries(clothsim-machine-probe PRIVATE clothsim_options CLI11::CLI11 Threads::Threads)
 set_target_properties(clothsim-machine-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# It measures the machine it is built on, in that machine's widest vectors,
+# as the step's kernels run (they are chosen at run time); the project's
+# own flags are the baseline's, where an 8-lane vector is four SSE2 registers.
+check_cxx_compiler_flag(-march=native CLOTHSIM_PROBE_HAS_MARCH_NATIVE)
+if(CLOTHSIM_PROBE_HAS_MARCH_NATIVE)
+  target_compile_options(clothsim-machine-probe PRIVATE -march=native)
+endif()

@@ -137,8 +137,9 @@ bool frame_start(const XpbdContext& c) {
 }
 
 // gravity, wind and inertia: where each mass would go unconstrained; a
-// frame starts with the neighbour list of its first state, so a frame
-// depends on that state alone (the viewer's history restores no list)
+// frame starts with the list a search at its first state finds, so a frame
+// restored from the viewer's history (which keeps no list) starts with the
+// list it had
 void predict_stage(const XpbdContext& c, StageTeam& team) {
   if (c.self_collision && frame_start(c)) {
     make_neighbour_list(c, team, true);
