@@ -116,6 +116,19 @@ ClothModel neighbour_test_cloth() {
   return build_cloth_model(s.cloth);
 }
 
+// Every mass into a box a few contact distances wide: many pairs, many cells.
+void crumple(ClothState& state) {
+  for (int i = 0; i < state.particle_count(); ++i)
+    state.set(i, 0.08 * Vec3(std::sin(1.3 * i), std::cos(2.1 * i), std::sin(0.7 * i + 1)));
+}
+
+// Every mass moved by at most `most` (up to most / sqrt(3) along each axis), each its own way.
+void jiggle(ClothState& state, double most) {
+  for (int i = 0; i < state.particle_count(); ++i)
+    state.set(i, state.get(i) + most / std::sqrt(3.0) *
+                                    Vec3(std::sin(5.1 * i), std::cos(3.7 * i), std::sin(2.3 * i + 2)));
+}
+
 // A crumpled cloth's neighbour list against every pair tested by hand: all
 // pairs i < j within distance + margin but grid neighbours, in (i, j) order,
 // each at min(distance, its rest distance); and the list the steps give when
@@ -124,9 +137,7 @@ TEST(XpbdNeighbours, TheListHoldsEveryNearPairInOrderForAnyThreadCount) {
   const ClothModel model = neighbour_test_cloth();
   ClothState state = model.initial_state();
   const XpbdContactRule rule = xpbd_contact_rule(model);
-  // every mass into a box a few contact distances wide: many pairs, many cells
-  for (int i = 0; i < model.particle_count; ++i)
-    state.set(i, 0.08 * Vec3(std::sin(1.3 * i), std::cos(2.1 * i), std::sin(0.7 * i + 1)));
+  crumple(state);
   const std::vector<std::pair<int, int>> expected = near_pairs_by_hand(state, rule.distance + rule.margin);
   std::vector<std::uint8_t> near(model.particle_count, 0);
   for (const auto& [i, j] : expected) near[i] = near[j] = 1;
@@ -179,13 +190,10 @@ TEST(XpbdNeighbours, ListsFromASearchWithSlackAreTheListsOfANewSearch) {
   ClothState state = model.initial_state();
   const XpbdContactRule rule = xpbd_contact_rule(model);
   ASSERT_DOUBLE_EQ(rule.slack, 0.5 * rule.margin);
-  for (int i = 0; i < model.particle_count; ++i)
-    state.set(i, 0.08 * Vec3(std::sin(1.3 * i), std::cos(2.1 * i), std::sin(0.7 * i + 1)));
+  crumple(state);
   XpbdWorkspace reused;
   xpbd::build_neighbours(model, state, rule, reused, rule.slack);
-  for (int i = 0; i < model.particle_count; ++i)  // each mass up to slack / 4 along each axis
-    state.set(i, state.get(i) + 0.25 / std::sqrt(3.0) * rule.slack *
-                                    Vec3(std::sin(5.1 * i), std::cos(3.7 * i), std::sin(2.3 * i + 2)));
+  jiggle(state, 0.25 * rule.slack);
   ASSERT_TRUE(xpbd::candidates_still_valid(model, state, rule, reused));
   xpbd::select_pairs(model, state, rule, reused);
   XpbdWorkspace fresh;
@@ -218,13 +226,10 @@ TEST(XpbdNeighbours, MendedCandidatesGiveTheListsOfANewSearch) {
   ClothState state = model.initial_state();
   const XpbdContactRule rule = xpbd_contact_rule(model);
   const int n = model.particle_count;
-  for (int i = 0; i < n; ++i)
-    state.set(i, 0.08 * Vec3(std::sin(1.3 * i), std::cos(2.1 * i), std::sin(0.7 * i + 1)));
+  crumple(state);
   XpbdWorkspace ws;
   xpbd::build_neighbours(model, state, rule, ws, rule.slack);
-  for (int i = 0; i < n; ++i)  // every mass up to a quarter of the slack
-    state.set(i, state.get(i) + 0.25 / std::sqrt(3.0) * rule.slack *
-                                    Vec3(std::sin(5.1 * i), std::cos(3.7 * i), std::sin(2.3 * i + 2)));
+  jiggle(state, 0.25 * rule.slack);
   struct Moves {
     std::vector<int> masses;
     int onto, next_to;
@@ -293,8 +298,7 @@ TEST(XpbdNeighbours, AnUpdateFindsTheMovedMassesPairsAgain) {
   ClothState state = model.initial_state();
   const XpbdContactRule rule = xpbd_contact_rule(model);
   const int n = model.particle_count;
-  for (int i = 0; i < n; ++i)
-    state.set(i, 0.08 * Vec3(std::sin(1.3 * i), std::cos(2.1 * i), std::sin(0.7 * i + 1)));
+  crumple(state);
   XpbdWorkspace ws;
   xpbd::build_neighbours(model, state, rule, ws);
   // each update: a few masses by 1.5 margins, one of them onto a mass of
@@ -305,9 +309,7 @@ TEST(XpbdNeighbours, AnUpdateFindsTheMovedMassesPairsAgain) {
   };
   const Moves first_moves{{3, 40, 41, 77, 150}, 3, 150}, second_moves{{41, 90, 151}, 90, 40};
   for (const Moves& moves : {first_moves, second_moves}) {
-    for (int i = 0; i < n; ++i)  // every mass up to a quarter of the margin
-      state.set(i, state.get(i) + 0.25 / std::sqrt(3.0) * rule.margin *
-                                      Vec3(std::sin(5.1 * i), std::cos(3.7 * i), std::sin(2.3 * i + 2)));
+    jiggle(state, 0.25 * rule.margin);
     for (int i : moves.masses)
       state.set(i, state.get(i) + Vec3(1.5 * rule.margin, -0.5 * rule.margin, 0.25 * rule.margin * (i % 3)));
     state.set(moves.onto, state.get(moves.next_to) + Vec3(0.0, 0.5 * rule.distance, 0.0));

@@ -451,6 +451,33 @@ Vec3 built_position(const XpbdWorkspace& ws, int i) {
   return {ws.built_at[0][i], ws.built_at[1][i], ws.built_at[2][i]};
 }
 
+// The grid's entries within sqrt(reach2) of p in the 3 x 3 x 3 cells
+// around its clamped cell, but for the masses `behind` marks (their
+// entries are not at their positions): near(j) for each; after each x, y
+// column, column(first, last) with the cells it took. False for a
+// position that is not finite, which is near nothing.
+template <class Near, class Column>
+bool near_entries(const XpbdWorkspace& ws, const Vec3& p, double reach2,
+                  const std::vector<std::uint8_t>& behind, Near&& near, Column&& column) {
+  std::array<std::uint32_t, 3> c;
+  if (!clamped_cell(ws, p, c)) return false;
+  const std::uint32_t nx = ws.grid_cells[0], ny = ws.grid_cells[1], nz = ws.grid_cells[2];
+  const std::uint32_t z_first = c[2] == 0 ? 0 : c[2] - 1, z_last = std::min(c[2] + 1, nz - 1);
+  for (std::uint32_t ax = c[0] == 0 ? 0 : c[0] - 1; ax <= std::min(c[0] + 1, nx - 1); ++ax)
+    for (std::uint32_t ay = c[1] == 0 ? 0 : c[1] - 1; ay <= std::min(c[1] + 1, ny - 1); ++ay) {
+      const std::uint32_t base = (ax * ny + ay) * nz;
+      for (std::uint32_t e = ws.cell_start[base + z_first]; e < ws.cell_start[base + z_last + 1]; ++e) {
+        const int j = static_cast<int>(ws.cell_entries[e]);
+        if (behind[j] != 0) continue;
+        const double dx = p.x() - ws.entry_position[0][e], dy = p.y() - ws.entry_position[1][e],
+                     dz = p.z() - ws.entry_position[2][e];
+        if (dx * dx + dy * dy + dz * dz < reach2) near(j);
+      }
+      column(base + z_first, base + z_last);
+    }
+  return true;
+}
+
 // moved_mark's values: a mass moved since the grid (its entry is behind
 // its built_at), and one of the update under way.
 constexpr std::uint8_t entry_behind = 1, moving_now = 2;
@@ -468,21 +495,7 @@ void find_pairs_again(const ClothModel& model, const XpbdContactRule& rule, Xpbd
     ws.found_pairs.push_back(static_cast<std::uint64_t>(std::min(i, j)) << 32 |
                              static_cast<std::uint32_t>(std::max(i, j)));
   };
-  std::array<std::uint32_t, 3> c;
-  if (!clamped_cell(ws, p, c)) return;
-  const std::uint32_t nx = ws.grid_cells[0], ny = ws.grid_cells[1], nz = ws.grid_cells[2];
-  const std::uint32_t z_first = c[2] == 0 ? 0 : c[2] - 1, z_last = std::min(c[2] + 1, nz - 1);
-  for (std::uint32_t ax = c[0] == 0 ? 0 : c[0] - 1; ax <= std::min(c[0] + 1, nx - 1); ++ax)
-    for (std::uint32_t ay = c[1] == 0 ? 0 : c[1] - 1; ay <= std::min(c[1] + 1, ny - 1); ++ay) {
-      const std::uint32_t base = (ax * ny + ay) * nz;
-      for (std::uint32_t e = ws.cell_start[base + z_first]; e < ws.cell_start[base + z_last + 1]; ++e) {
-        const int j = static_cast<int>(ws.cell_entries[e]);
-        if (ws.moved_mark[j] != 0) continue;
-        const double dx = p.x() - ws.entry_position[0][e], dy = p.y() - ws.entry_position[1][e],
-                     dz = p.z() - ws.entry_position[2][e];
-        if (dx * dx + dy * dy + dz * dz < reach2) add(j);
-      }
-    }
+  if (!near_entries(ws, p, reach2, ws.moved_mark, add, [](std::uint32_t, std::uint32_t) {})) return;
   for (int j : ws.moved_since_grid) {
     if (j == i || (ws.moved_mark[j] == moving_now && j < i)) continue;
     const Vec3 d = p - built_position(ws, j);
@@ -587,29 +600,17 @@ void find_candidates_again(const ClothModel& model, XpbdWorkspace& ws, double re
     ws.mend_pairs.push_back(static_cast<std::uint64_t>(std::min(i, j)) << 32 |
                             static_cast<std::uint32_t>(std::max(i, j)));
   };
-  std::array<std::uint32_t, 3> c;
-  if (!clamped_cell(ws, p, c)) return;
-  const std::uint32_t nx = ws.grid_cells[0], ny = ws.grid_cells[1], nz = ws.grid_cells[2];
-  const std::uint32_t z_first = c[2] == 0 ? 0 : c[2] - 1, z_last = std::min(c[2] + 1, nz - 1);
-  for (std::uint32_t ax = c[0] == 0 ? 0 : c[0] - 1; ax <= std::min(c[0] + 1, nx - 1); ++ax)
-    for (std::uint32_t ay = c[1] == 0 ? 0 : c[1] - 1; ay <= std::min(c[1] + 1, ny - 1); ++ay) {
-      const std::uint32_t base = (ax * ny + ay) * nz;
-      for (std::uint32_t e = ws.cell_start[base + z_first]; e < ws.cell_start[base + z_last + 1]; ++e) {
-        const int j = static_cast<int>(ws.cell_entries[e]);
-        if (ws.mended_mark[j] != 0) continue;
-        const double dx = p.x() - ws.entry_position[0][e], dy = p.y() - ws.entry_position[1][e],
-                     dz = p.z() - ws.entry_position[2][e];
-        if (dx * dx + dy * dy + dz * dz < reach2) add(j);
-      }
-      // the mended masses in these cells: keys from (base + z_first) << 32 on
-      const auto first = std::lower_bound(ws.mended_by_cell.begin(), ws.mended_by_cell.end(),
-                                          static_cast<std::uint64_t>(base + z_first) << 32);
-      for (auto it = first; it != ws.mended_by_cell.end() && (*it >> 32) <= base + z_last; ++it) {
-        const int j = static_cast<int>(*it & 0xffffffffu);
-        const Vec3 d = p - candidate_position(ws, j);
-        if (d.x() * d.x() + d.y() * d.y() + d.z() * d.z() < reach2) add(j);
-      }
+  // the mended masses in each column's cells: keys from first_cell << 32 on
+  const auto mended_in = [&](std::uint32_t first_cell, std::uint32_t last_cell) {
+    const auto first = std::lower_bound(ws.mended_by_cell.begin(), ws.mended_by_cell.end(),
+                                        static_cast<std::uint64_t>(first_cell) << 32);
+    for (auto it = first; it != ws.mended_by_cell.end() && (*it >> 32) <= last_cell; ++it) {
+      const int j = static_cast<int>(*it & 0xffffffffu);
+      const Vec3 d = p - candidate_position(ws, j);
+      if (d.x() * d.x() + d.y() * d.y() + d.z() * d.z() < reach2) add(j);
     }
+  };
+  near_entries(ws, p, reach2, ws.mended_mark, add, mended_in);
 }
 
 }  // namespace
