@@ -478,14 +478,38 @@ bool near_entries(const XpbdWorkspace& ws, const Vec3& p, double reach2,
   return true;
 }
 
+// `masses` as (cell << 32 | mass) in order, each in the cell of its
+// position in `at` (clamped into the grid); a mass whose position is not
+// finite is left out, being near nothing.
+void sort_by_cell_at(const XpbdWorkspace& ws, const std::vector<int>& masses, const Coords& at,
+                     std::vector<std::uint64_t>& by_cell) {
+  by_cell.clear();
+  for (int j : masses) {
+    std::array<std::uint32_t, 3> c;
+    if (!clamped_cell(ws, Vec3(at[0][j], at[1][j], at[2][j]), c)) continue;
+    const std::uint32_t cell = (c[0] * ws.grid_cells[1] + c[1]) * ws.grid_cells[2] + c[2];
+    by_cell.push_back(static_cast<std::uint64_t>(cell) << 32 | static_cast<std::uint32_t>(j));
+  }
+  std::sort(by_cell.begin(), by_cell.end());
+}
+
+// visit(j) for each mass j of `by_cell` (sort_by_cell_at) in cells [first, last].
+template <class Visit>
+void masses_in_cells(const std::vector<std::uint64_t>& by_cell, std::uint32_t first, std::uint32_t last,
+                     Visit&& visit) {
+  auto it = std::lower_bound(by_cell.begin(), by_cell.end(), static_cast<std::uint64_t>(first) << 32);
+  for (; it != by_cell.end() && (*it >> 32) <= last; ++it) visit(static_cast<int>(*it & 0xffffffffu));
+}
+
 // moved_mark's values: a mass moved since the grid (its entry is behind
 // its built_at), and one of the update under way.
 constexpr std::uint8_t entry_behind = 1, moving_now = 2;
 
 // The pairs of a mass of the update at its new built_at, into
 // ws.found_pairs: the grid's entries around it but for the masses moved
-// since the grid (their entries are behind), then those masses one by one;
-// a pair of two masses of the update once, from the lower index.
+// since the grid (their entries are behind), then those masses in the
+// cells around it; a pair of two masses of the update once, from the
+// lower index.
 void find_pairs_again(const ClothModel& model, const XpbdContactRule& rule, XpbdWorkspace& ws, int i) {
   const double reach = rule.distance + rule.margin, reach2 = reach * reach;
   const int width = model.num_width_points;
@@ -495,12 +519,14 @@ void find_pairs_again(const ClothModel& model, const XpbdContactRule& rule, Xpbd
     ws.found_pairs.push_back(static_cast<std::uint64_t>(std::min(i, j)) << 32 |
                              static_cast<std::uint32_t>(std::max(i, j)));
   };
-  if (!near_entries(ws, p, reach2, ws.moved_mark, add, [](std::uint32_t, std::uint32_t) {})) return;
-  for (int j : ws.moved_since_grid) {
-    if (j == i || (ws.moved_mark[j] == moving_now && j < i)) continue;
+  const auto moved = [&](int j) {
+    if (j == i || (ws.moved_mark[j] == moving_now && j < i)) return;
     const Vec3 d = p - built_position(ws, j);
     if (d.x() * d.x() + d.y() * d.y() + d.z() * d.z() < reach2) add(j);
-  }
+  };
+  near_entries(ws, p, reach2, ws.moved_mark, add, [&](std::uint32_t first, std::uint32_t last) {
+    masses_in_cells(ws.moved_by_cell, first, last, moved);
+  });
 }
 
 // The found pairs that are not listed yet into `added`, in (i, j) order.
@@ -558,15 +584,15 @@ bool update_neighbours(const ClothModel& model, const ClothState& state, const X
     ws.moving.push_back(i);
     first_time += ws.moved_mark[i] == 0;
   }
-  // each mass of the update tests every mass moved since the grid: past a
-  // few of them a new search costs less
-  const std::size_t most = std::max<std::size_t>(64, static_cast<std::size_t>(n) / 64);
+  // past a sixteenth of the masses a new search costs less
+  const std::size_t most = std::max<std::size_t>(64, static_cast<std::size_t>(n) / 16);
   if (ws.moving.empty() || ws.moved_since_grid.size() + first_time > most) return false;
   for (int i : ws.moving) {
     if (ws.moved_mark[i] == 0) ws.moved_since_grid.push_back(i);
     ws.moved_mark[i] = moving_now;
     for (int axis = 0; axis < 3; ++axis) ws.built_at[axis][i] = state.position[axis][i];
   }
+  sort_by_cell_at(ws, ws.moved_since_grid, ws.built_at, ws.moved_by_cell);
   ws.found_pairs.clear();
   for (int i : ws.moving) find_pairs_again(model, rule, ws, i);
   add_found_pairs(model, rule, ws);
@@ -579,10 +605,6 @@ namespace {
 
 // mended_mark's values: a mass mended since the search, and one of the mend under way.
 constexpr std::uint8_t mended_earlier = 1, mending_now = 2;
-
-std::uint32_t cell_index(const XpbdWorkspace& ws, const std::array<std::uint32_t, 3>& c) {
-  return (c[0] * ws.grid_cells[1] + c[1]) * ws.grid_cells[2] + c[2];
-}
 
 Vec3 candidate_position(const XpbdWorkspace& ws, int i) {
   return {ws.candidates_at[0][i], ws.candidates_at[1][i], ws.candidates_at[2][i]};
@@ -600,17 +622,13 @@ void find_candidates_again(const ClothModel& model, XpbdWorkspace& ws, double re
     ws.mend_pairs.push_back(static_cast<std::uint64_t>(std::min(i, j)) << 32 |
                             static_cast<std::uint32_t>(std::max(i, j)));
   };
-  // the mended masses in each column's cells: keys from first_cell << 32 on
-  const auto mended_in = [&](std::uint32_t first_cell, std::uint32_t last_cell) {
-    const auto first = std::lower_bound(ws.mended_by_cell.begin(), ws.mended_by_cell.end(),
-                                        static_cast<std::uint64_t>(first_cell) << 32);
-    for (auto it = first; it != ws.mended_by_cell.end() && (*it >> 32) <= last_cell; ++it) {
-      const int j = static_cast<int>(*it & 0xffffffffu);
-      const Vec3 d = p - candidate_position(ws, j);
-      if (d.x() * d.x() + d.y() * d.y() + d.z() * d.z() < reach2) add(j);
-    }
+  const auto mended = [&](int j) {
+    const Vec3 d = p - candidate_position(ws, j);
+    if (d.x() * d.x() + d.y() * d.y() + d.z() * d.z() < reach2) add(j);
   };
-  near_entries(ws, p, reach2, ws.mended_mark, add, mended_in);
+  near_entries(ws, p, reach2, ws.mended_mark, add, [&](std::uint32_t first, std::uint32_t last) {
+    masses_in_cells(ws.mended_by_cell, first, last, mended);
+  });
 }
 
 }  // namespace
@@ -638,14 +656,7 @@ bool mend_candidates(const ClothModel& model, const ClothState& state, const Xpb
     ws.mended_mark[i] = mending_now;
     for (int axis = 0; axis < 3; ++axis) ws.candidates_at[axis][i] = state.position[axis][i];
   }
-  ws.mended_by_cell.clear();
-  for (int j : ws.mended) {
-    std::array<std::uint32_t, 3> c;
-    if (!clamped_cell(ws, candidate_position(ws, j), c)) continue;  // near nothing
-    ws.mended_by_cell.push_back(static_cast<std::uint64_t>(cell_index(ws, c)) << 32 |
-                                static_cast<std::uint32_t>(j));
-  }
-  std::sort(ws.mended_by_cell.begin(), ws.mended_by_cell.end());
+  sort_by_cell_at(ws, ws.mended, ws.candidates_at, ws.mended_by_cell);
   const double reach = rule.distance + rule.margin + ws.candidate_slack;
   ws.mend_pairs.clear();
   for (int i : ws.mending) find_candidates_again(model, ws, reach * reach, i);
