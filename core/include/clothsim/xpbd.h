@@ -67,8 +67,8 @@ struct XpbdWorkspace {
   // (but for those masses), the list having been selected at the search's state.
   std::vector<int> moved_since_grid;
   std::vector<std::uint8_t> moved_mark;
-  std::vector<std::uint64_t>
-      moved_by_cell;  // the same masses as (cell << 32 | mass) in order, at their built_at
+  // the same masses as (cell << 32 | mass) in order, at their built_at
+  std::vector<std::uint64_t> moved_by_cell;
   bool grid_at_list = false, grid_fresh = false;  // grid_fresh: made since the list
   std::uint64_t updates = 0;                      // lists brought up to date since the workspace was made
   // the pairs updates added, (i, j) in order, after the list's own (its
