@@ -205,6 +205,43 @@ RowSpan family_rows(const ClothModel& model, int family) {
   return {std::abs(fam.dy), model.num_height_points};
 }
 
+int sweep_block_count(const ClothModel& model) {
+  int blocks = 1;
+  while (blocks < 16 && 2 * blocks * sweep_block_min_rows <= model.num_height_points) blocks *= 2;
+  return blocks;
+}
+
+namespace {
+// the first row of block k's band with block k - 1 (k in 1 .. count - 1)
+int block_boundary(const ClothModel& model, int k) {
+  return static_cast<int>(static_cast<long>(k) * model.num_height_points / sweep_block_count(model));
+}
+}  // namespace
+
+RowSpan sweep_block(const ClothModel& model, int block) {
+  const int last = sweep_block_count(model) - 1;
+  return {block == 0 ? 0 : block_boundary(model, block) + 1,
+          block == last ? model.num_height_points : block_boundary(model, block + 1) - 1};
+}
+
+RowSpan sweep_band(const ClothModel& model, int band) {
+  const int boundary = block_boundary(model, band + 1);
+  return {boundary - 1, boundary + 1};
+}
+
+int sweep_rows(const ClothModel& model, const ConstraintGains& gains, ClothState& state, RowSpan rows,
+               RowTouches* touches) {
+  int far_past = 0;
+  for (int f = 0; f < spring_family_count; ++f) {
+    const RowSpan span = family_rows(model, f);
+    const int begin = std::max(rows.begin, span.begin), end = std::min(rows.end, span.end);
+    if (begin >= end) continue;
+    for (int colour = 0; colour < 2; ++colour)
+      far_past += sweep_family_colour(model, gains, state, f, colour, begin, end, touches);
+  }
+  return far_past;
+}
+
 int sweep_family_colour(const ClothModel& model, const ConstraintGains& gains, ClothState& state, int family,
                         int colour, int row_begin, int row_end, RowTouches* touches) {
   const SpringFamily& fam = model.spring_families[family];

@@ -46,6 +46,25 @@ struct RowSpan {
 };
 RowSpan family_rows(const ClothModel& model, int family);
 
+// The cloth's rows cut for the sweeps into blocks that share no mass, each
+// swept whole (every family, colour by colour) by one thread at once as the
+// others sweep theirs, and the bands between them, two rows of slots each,
+// swept after the blocks. A spring belongs to the block or band of its
+// slot a's row: a block's springs end at least a row short of the next
+// block's masses (a spring spans at most two rows). So a sweep needs two
+// barriers, not one a colour. The count is the cloth's (a power of two,
+// blocks of at least sweep_block_min_rows rows), not the team's, so any
+// thread count sweeps in the same order and gives the same bits.
+inline constexpr int sweep_block_min_rows = 24;
+int sweep_block_count(const ClothModel& model);
+RowSpan sweep_block(const ClothModel& model, int block);
+RowSpan sweep_band(const ClothModel& model, int band);  // between blocks band and band + 1
+
+// Every family, colour by colour, over the springs whose slot a lies in rows
+// [row_begin, row_end): what sweep_family_colour() returns, summed.
+int sweep_rows(const ClothModel& model, const ConstraintGains& gains, ClothState& state, RowSpan rows,
+               RowTouches* touches = nullptr);
+
 // Long-range attachments (Kim, Chentanez and Müller 2012): each free mass
 // no farther from each of its nearest pins (up to tether_pins_per_mass) than
 // 1.1 x their rest distance, which the 10% limit on every spring implies

@@ -113,23 +113,28 @@ void predict(const XpbdContext& c, Range r) {
   }
 }
 
-// Every family, colour by colour, each thread its share of the rows; where
-// `far_past` is given, the team's rows with a spring more than 1% past the
-// limit are added to it (read after the last barrier, the same on every thread).
+// Every family, colour by colour: the threads take the blocks of rows,
+// then the bands between them (distance_constraints.h); where `far_past`
+// is given, the team's rows with a spring more than 1% past the limit are
+// added to it (read after the last barrier, the same on every thread).
 void sweep_springs(const XpbdContext& c, StageTeam& team, const xpbd::ConstraintGains& gains,
                    std::atomic<int>* far_past = nullptr, xpbd::RowTouches* touches = nullptr) {
+  const int blocks = xpbd::sweep_block_count(c.model);
+  // a contiguous share of [0, count) for this thread
+  const auto mine = [&](int count, auto&& sweep) {
+    const int first = count * team.thread() / team.size(), last = count * (team.thread() + 1) / team.size();
+    for (int k = first; k < last; ++k) sweep(k);
+  };
   int rows_far_past = 0;
-  for (int f = 0; f < spring_family_count; ++f) {
-    const xpbd::RowSpan rows = xpbd::family_rows(c.model, f);
-    const Range mine = team.share(rows.end - rows.begin);
-    for (int colour = 0; colour < 2; ++colour) {
-      const bool last = f == spring_family_count - 1 && colour == 1;
-      rows_far_past += xpbd::sweep_family_colour(c.model, gains, c.state, f, colour, rows.begin + mine.begin,
-                                                 rows.begin + mine.end, touches);
-      if (last && far_past) far_past->fetch_add(rows_far_past, std::memory_order_relaxed);
-      team.wait();
-    }
-  }
+  mine(blocks, [&](int k) {
+    rows_far_past += xpbd::sweep_rows(c.model, gains, c.state, xpbd::sweep_block(c.model, k), touches);
+  });
+  team.wait();
+  mine(blocks - 1, [&](int k) {
+    rows_far_past += xpbd::sweep_rows(c.model, gains, c.state, xpbd::sweep_band(c.model, k), touches);
+  });
+  if (far_past) far_past->fetch_add(rows_far_past, std::memory_order_relaxed);
+  team.wait();
 }
 
 bool frame_start(const XpbdContext& c) {
