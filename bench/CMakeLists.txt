@@ -20,6 +20,9 @@ add_bench_tool(clothsim-stage-probe stage_probe.cpp CLI11::CLI11)
 add_bench_tool(clothsim-fold-probe fold_probe.cpp CLI11::CLI11)
 # The minimum and median time of single steps, for comparing two builds on a noisy host.
 add_bench_tool(clothsim-substep-probe substep_probe.cpp CLI11::CLI11)
+# The xpbd neighbour search's steps, timed at one state (the probe reads the solver's internals).
+add_bench_tool(clothsim-search-probe search_probe.cpp CLI11::CLI11)
+target_include_directories(clothsim-search-probe PRIVATE ${CMAKE_SOURCE_DIR}/core/src)
 # Crossings of the scaled fold against the point self-collision check's verdict.
 add_bench_tool(clothsim-crossings-probe crossings_probe.cpp CLI11::CLI11)
 

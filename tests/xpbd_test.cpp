@@ -150,10 +150,10 @@ TEST(XpbdNeighbours, TheListHoldsEveryNearPairInOrderForAnyThreadCount) {
       xpbd::find_cells(state, ws, r.begin, r.end);
     }
     xpbd::sort_by_cell(model, state, ws);
-    // chunks of 7 masses to the threads in a jumbled order, as a team's
-    // free threads take them
+    // chunks of 7 entries to the threads in a jumbled order, as a team's
+    // free threads take them (a chunk may start or end within a cell)
     for (int chunk = 0, begin = 0; begin < model.particle_count; ++chunk, begin += 7)
-      xpbd::find_pairs(model, state, rule, ws, (chunk * chunk + 1) % threads, begin,
+      xpbd::find_pairs(rule, ws, (chunk * chunk + 1) % threads, begin,
                        std::min(model.particle_count, begin + 7));
     xpbd::gather_pairs(ws, threads);
     for (int t = 0; t < threads; ++t) {

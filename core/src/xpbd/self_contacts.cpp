@@ -75,17 +75,33 @@ namespace {
 // spread wide, or blown up).
 void place_grid(const ClothState& state, double reach, XpbdWorkspace& ws) {
   const int n = state.particle_count();
-  std::array<double, 3> lo{0.0, 0.0, 0.0}, hi{0.0, 0.0, 0.0};
-  bool any = false;
-  for (int i = 0; i < n; ++i) {
-    const double p[3] = {state.position[0][i], state.position[1][i], state.position[2][i]};
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) continue;
+  const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
+  // the bounds over `lanes` interleaved masses then joined, so the loop
+  // runs in vectors; a mass is finite where p - p is 0 on every axis
+  constexpr int lanes = 8;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  double low[3][lanes], high[3][lanes];
+  for (int axis = 0; axis < 3; ++axis)
+    for (int l = 0; l < lanes; ++l) low[axis][l] = inf, high[axis][l] = -inf;
+  const auto take = [&](int i, int l) {
+    const double p[3] = {x[i], y[i], z[i]};
+    const bool finite = (p[0] - p[0]) + (p[1] - p[1]) + (p[2] - p[2]) == 0.0;
     for (int axis = 0; axis < 3; ++axis) {
-      lo[axis] = any ? std::min(lo[axis], p[axis]) : p[axis];
-      hi[axis] = any ? std::max(hi[axis], p[axis]) : p[axis];
+      low[axis][l] = finite && p[axis] < low[axis][l] ? p[axis] : low[axis][l];
+      high[axis][l] = finite && high[axis][l] < p[axis] ? p[axis] : high[axis][l];
     }
-    any = true;
-  }
+  };
+  int i = 0;
+  for (; i + lanes <= n; i += lanes)
+    for (int l = 0; l < lanes; ++l) take(i + l, l);
+  for (int l = 0; i < n; ++i, ++l) take(i, l);
+  std::array<double, 3> lo{inf, inf, inf}, hi{-inf, -inf, -inf};
+  for (int axis = 0; axis < 3; ++axis)
+    for (int l = 0; l < lanes; ++l) {
+      lo[axis] = std::min(lo[axis], low[axis][l]);
+      hi[axis] = std::max(hi[axis], high[axis][l]);
+    }
+  if (!(lo[0] <= hi[0])) lo = hi = {0.0, 0.0, 0.0};  // no finite mass
   const double most = 8.0 * n + 64.0;
   double size = reach;
   std::array<double, 3> cells{1.0, 1.0, 1.0};
@@ -106,17 +122,30 @@ void place_grid(const ClothState& state, double reach, XpbdWorkspace& ws) {
 
 // The cell holding a position. A NaN coordinate counts as cell 0 and an
 // infinite one as the box's edge: either way the mass is near nothing, its
-// distances not being finite.
-std::uint32_t cell_of(const XpbdWorkspace& ws, double x, double y, double z) {
-  const double p[3] = {x, y, z};
-  std::uint32_t c[3] = {0, 0, 0};
-  for (int axis = 0; axis < 3; ++axis) {
-    const double at = std::floor((p[axis] - ws.grid_origin[axis]) / ws.cell_size);
-    if (!(at >= 0.0)) return 0;
-    c[axis] = std::min(ws.grid_cells[axis] - 1, static_cast<std::uint32_t>(std::min(at, 4e9)));
+// distances not being finite. Without a branch or a floor (a coordinate's
+// cell is its truncation where it is not negative), so find_cells runs in
+// vectors.
+struct CellOf {
+  double origin[3], size, last[3];
+  int ny, nz;
+  explicit CellOf(const XpbdWorkspace& ws)
+      : origin{ws.grid_origin[0], ws.grid_origin[1], ws.grid_origin[2]},
+        size(ws.cell_size),
+        last{ws.grid_cells[0] - 1.0, ws.grid_cells[1] - 1.0, ws.grid_cells[2] - 1.0},
+        ny(static_cast<int>(ws.grid_cells[1])),
+        nz(static_cast<int>(ws.grid_cells[2])) {}
+  std::uint32_t operator()(double x, double y, double z) const {
+    const double p[3] = {x, y, z};
+    int c[3];
+    bool inside = true;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double at = (p[axis] - origin[axis]) / size;
+      inside = inside && at >= 0.0;  // false for NaN
+      c[axis] = static_cast<int>(at >= 0.0 ? (at < last[axis] ? at : last[axis]) : 0.0);
+    }
+    return inside ? static_cast<std::uint32_t>((c[0] * ny + c[1]) * nz + c[2]) : 0u;
   }
-  return (c[0] * ws.grid_cells[1] + c[1]) * ws.grid_cells[2] + c[2];
-}
+};
 
 }  // namespace
 
@@ -219,7 +248,9 @@ void place_cells(const ClothModel& model, const ClothState& state, const XpbdCon
 
 void find_cells(const ClothState& state, XpbdWorkspace& ws, int begin, int end) {
   const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
-  for (int i = begin; i < end; ++i) ws.mass_cell[i] = cell_of(ws, x[i], y[i], z[i]);
+  const CellOf cell_of(ws);
+  std::uint32_t* __restrict cell = ws.mass_cell.data();
+  for (int i = begin; i < end; ++i) cell[i] = cell_of(x[i], y[i], z[i]);
 }
 
 void sort_by_cell(const ClothModel& model, const ClothState& state, XpbdWorkspace& ws) {
@@ -251,10 +282,8 @@ void sort_into_cells(const ClothModel& model, const ClothState& state, const Xpb
   sort_by_cell(model, state, ws);
 }
 
-void find_pairs(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws,
-                int thread, int begin, int end) {
+void find_pairs(const XpbdContactRule& rule, XpbdWorkspace& ws, int thread, int begin, int end) {
   const double reach = rule.distance + rule.margin + ws.candidate_slack, reach2 = reach * reach;
-  const int width = model.num_width_points;
   const std::uint32_t nx = ws.grid_cells[0], ny = ws.grid_cells[1], nz = ws.grid_cells[2];
   const double *ex = ws.entry_position[0].data(), *ey = ws.entry_position[1].data(),
                *ez = ws.entry_position[2].data();
@@ -262,48 +291,60 @@ void find_pairs(const ClothModel& model, const ClothState& state, const XpbdCont
   // side by side, and growing one in place writes a line the others write too
   std::vector<std::uint64_t> out;
   out.swap(ws.thread_pairs[thread]);
-  for (int i = begin; i < end; ++i) {
-    const std::uint32_t cell = ws.mass_cell[i], cz = cell % nz, cy = cell / nz % ny, cx = cell / nz / ny;
-    const double xi = state.position[0][i], yi = state.position[1][i], zi = state.position[2][i];
-    const int column = i % width, row = i / width;
-    // the masses of entries [first, last) near i, but for its grid
-    // neighbours (one row or column apart), which its springs hold
-    const auto scan = [&](std::uint32_t first, std::uint32_t last) {
-      // the near entries gathered without a branch (a test's outcome is a
-      // coin toss to the predictor), then those few looked at
-      constexpr std::uint32_t chunk = 64;
-      std::uint32_t near[chunk];
-      for (std::uint32_t start = first; start < last; start += chunk) {
-        const std::uint32_t stop = std::min(last, start + chunk);
-        std::uint32_t count = 0;
-        for (std::uint32_t e = start; e < stop; ++e) {
-          const double dx = xi - ex[e], dy = yi - ey[e], dz = zi - ez[e];
-          near[count] = e;
-          count += dx * dx + dy * dy + dz * dz < reach2;
-        }
-        for (std::uint32_t k = 0; k < count; ++k) {
-          const std::uint32_t e = near[k];
-          if (std::abs(column - ws.entry_column[e]) <= 1 && std::abs(row - ws.entry_row[e]) <= 1) continue;
-          const int j = static_cast<int>(ws.cell_entries[e]);
-          const int lo = std::min(i, j), hi = std::max(i, j);
-          out.push_back(static_cast<std::uint64_t>(lo) << 32 | static_cast<std::uint32_t>(hi));
-        }
-      }
-    };
-    // the forward half of i's 3 x 3 x 3 block, so each pair is tested once:
-    // its own cell's later entries and the cell above, in a row, then the
-    // three cells (z - 1 .. z + 1, again in a row) of four of the eight
-    // columns around
+  // the entries cell by cell: a cell's masses share the runs they scan
+  for (int cell_first = begin; cell_first < end;) {
+    const std::uint32_t cell = ws.mass_cell[ws.cell_entries[cell_first]];
+    const int cell_last = std::min(end, static_cast<int>(ws.cell_start[cell + 1]));
+    const std::uint32_t cz = cell % nz, cy = cell / nz % ny, cx = cell / nz / ny;
+    // the forward half of the cell's 3 x 3 x 3 block, so each pair is tested
+    // once: the later entries of its own cell and the cell above, in a row,
+    // then the three cells (z - 1 .. z + 1, again in a row) of four of the
+    // eight columns around
     const std::uint32_t z_first = cz == 0 ? 0 : cz - 1, z_last = std::min(cz + 1, nz - 1);
-    scan(ws.mass_entry[i] + 1, ws.cell_start[cell - cz + z_last + 1]);
+    const std::uint32_t column_end = ws.cell_start[cell - cz + z_last + 1];
+    std::uint32_t runs[4][2];
+    int run_count = 0;
     constexpr int forward[4][2] = {{0, 1}, {1, -1}, {1, 0}, {1, 1}};
     for (const auto& [dx, dy] : forward) {
       const std::int64_t ax = static_cast<std::int64_t>(cx) + dx, ay = static_cast<std::int64_t>(cy) + dy;
       if (ax >= nx || ay < 0 || ay >= ny) continue;
       const auto base = static_cast<std::uint32_t>((ax * ny + ay) * nz);
-      scan(ws.cell_start[base + z_first], ws.cell_start[base + z_last + 1]);
+      runs[run_count][0] = ws.cell_start[base + z_first];
+      runs[run_count++][1] = ws.cell_start[base + z_last + 1];
     }
-    for (int axis = 0; axis < 3; ++axis) ws.candidates_at[axis][i] = state.position[axis][i];
+    for (int entry = cell_first; entry < cell_last; ++entry) {
+      const int i = static_cast<int>(ws.cell_entries[entry]);
+      const double xi = ex[entry], yi = ey[entry], zi = ez[entry];
+      const int column = ws.entry_column[entry], row = ws.entry_row[entry];
+      // the masses of entries [first, last) near i, but for its grid
+      // neighbours (one row or column apart), which its springs hold
+      const auto scan = [&](std::uint32_t first, std::uint32_t last) {
+        // the near entries gathered without a branch (a test's outcome is a
+        // coin toss to the predictor), then those few looked at
+        constexpr std::uint32_t chunk = 64;
+        std::uint32_t near[chunk];
+        for (std::uint32_t start = first; start < last; start += chunk) {
+          const std::uint32_t stop = std::min(last, start + chunk);
+          std::uint32_t count = 0;
+          for (std::uint32_t e = start; e < stop; ++e) {
+            const double dx = xi - ex[e], dy = yi - ey[e], dz = zi - ez[e];
+            near[count] = e;
+            count += dx * dx + dy * dy + dz * dz < reach2;
+          }
+          for (std::uint32_t k = 0; k < count; ++k) {
+            const std::uint32_t e = near[k];
+            if (std::abs(column - ws.entry_column[e]) <= 1 && std::abs(row - ws.entry_row[e]) <= 1) continue;
+            const int j = static_cast<int>(ws.cell_entries[e]);
+            const int lo = std::min(i, j), hi = std::max(i, j);
+            out.push_back(static_cast<std::uint64_t>(lo) << 32 | static_cast<std::uint32_t>(hi));
+          }
+        }
+      };
+      scan(entry + 1, column_end);
+      for (int r = 0; r < run_count; ++r) scan(runs[r][0], runs[r][1]);
+      ws.candidates_at[0][i] = xi, ws.candidates_at[1][i] = yi, ws.candidates_at[2][i] = zi;
+    }
+    cell_first = cell_last;
   }
   out.swap(ws.thread_pairs[thread]);
 }
@@ -422,7 +463,7 @@ void select_pairs(const ClothModel& model, const ClothState& state, const XpbdCo
 void build_neighbours(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
                       XpbdWorkspace& ws, double slack) {
   sort_into_cells(model, state, rule, slack, ws);
-  find_pairs(model, state, rule, ws, 0, 0, model.particle_count);
+  find_pairs(rule, ws, 0, 0, model.particle_count);
   gather_pairs(ws, 1);
   order_pairs(ws, 0, model.particle_count);
   finish_search(ws);

@@ -50,11 +50,10 @@ void sort_by_cell(const ClothModel& model, const ClothState& state, XpbdWorkspac
 // The three on one thread.
 void sort_into_cells(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
                      double slack, XpbdWorkspace& ws);
-// 2 (each thread masses of its own, in any shares): the pairs found from
-// masses [begin, end), each pair once, added to the thread's own buffer;
-// their candidates_at.
-void find_pairs(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule, XpbdWorkspace& ws,
-                int thread, int begin, int end);
+// 2 (each thread entries of its own, in any shares): the pairs found from
+// the masses of entries [begin, end) (sort_by_cell's order), each pair
+// once, added to the thread's own buffer; their candidates_at.
+void find_pairs(const XpbdContactRule& rule, XpbdWorkspace& ws, int thread, int begin, int end);
 // 3 (one thread): every thread's pairs into the candidates, grouped by i.
 void gather_pairs(XpbdWorkspace& ws, int threads);
 // 4 (each thread its share of the masses): the candidates of i in [begin,

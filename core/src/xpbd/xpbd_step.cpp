@@ -63,12 +63,12 @@ void make_neighbour_list(const XpbdContext& c, StageTeam& team, bool frame_start
     const Range mine = team.share(n);
     contacts::find_cells(c.state, xws, mine.begin, mine.end);
     team.serial([&] { contacts::sort_by_cell(c.model, c.state, xws); });
-    // masses in chunks to whichever thread is free: a folded part has many
-    // more near masses than a flat one, and the pairs come out in (i, j)
-    // order whoever found them
+    // entries (masses in cell order) in chunks to whichever thread is free:
+    // a folded part has many more near masses than a flat one, and the
+    // pairs come out in (i, j) order whoever found them
     constexpr int chunk = 256;
     for (int begin; (begin = chunk * c.next_chunk.fetch_add(1, std::memory_order_relaxed)) < n;)
-      contacts::find_pairs(c.model, c.state, c.rule, xws, team.thread(), begin, std::min(n, begin + chunk));
+      contacts::find_pairs(c.rule, xws, team.thread(), begin, std::min(n, begin + chunk));
     team.serial([&] { contacts::gather_pairs(xws, team.size()); });
     const Range ordered = contacts::selection_share(xws, team.thread(), team.size());
     contacts::order_pairs(xws, ordered.begin, ordered.end);
