@@ -16,6 +16,9 @@ for name in ('pinned2', 'pinned4', 'sphere'):
             d['cloth'] = dict(base['cloth'])
             keep = 1 - base['cloth']['damping'] / 100
             d['cloth']['damping'] = 100 * (1 - keep ** (30 / steps))  # the same share per second
+            if 'sphere' in base:  # and the friction's share of the sliding, as the solver converts it
+                d['sphere'] = dict(base['sphere'])
+                d['sphere']['friction'] = 1 - (1 - base['sphere']['friction']) ** (30 / steps)
         x = clothsim.load(d)
         x.run(360)
         dist = np.linalg.norm(x.positions - pv, axis=1)

@@ -173,7 +173,8 @@ bool mesh_contains(const MeshCollider& mesh, const Vec3& p) {
   return (p - c.point).dot(c.pseudonormal) <= 0.0;
 }
 
-Vec3 collide_mesh(const MeshCollider& mesh, const Vec3& position, const Vec3& last_position) {
+Vec3 collide_mesh(const MeshCollider& mesh, const Vec3& position, const Vec3& last_position,
+                  Friction friction) {
   if (mesh.bvh.empty()) return position;
   const Vec3 lo = position.cwiseMin(last_position), hi = position.cwiseMax(last_position);
   if (!mesh.bvh.bounds().overlaps(lo, hi)) return position;
@@ -194,7 +195,7 @@ Vec3 collide_mesh(const MeshCollider& mesh, const Vec3& position, const Vec3& la
     // as for the plane: the tangent point is the mass projected onto the face's plane
     const MeshTriangle& tri = mesh.triangles[hit];
     const Vec3 surface = position - (position - tri.a).dot(tri.normal) * tri.normal;
-    return collision_response(last_position, surface, tri.normal, mesh.friction);
+    return collision_response(last_position, surface, tri.normal, friction);
   }
   // inside (or on): out to the closest surface point
   if (mesh.bvh.bounds().squared_distance(position) > 0.0) return position;
@@ -203,7 +204,7 @@ Vec3 collide_mesh(const MeshCollider& mesh, const Vec3& position, const Vec3& la
   if (out.dot(c.pseudonormal) < 0.0) return position;  // outside: (p - c) along the pseudonormal
   // distance 0 (on the surface): the pseudonormal gives the way out
   const Vec3 outward = c.distance2 > 0.0 ? out.normalized() : c.pseudonormal.normalized();
-  return collision_response(last_position, c.point, outward, mesh.friction);
+  return collision_response(last_position, c.point, outward, friction);
 }
 
 }  // namespace clothsim

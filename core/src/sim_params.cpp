@@ -28,6 +28,11 @@ double SimParams::velocity_kept_per_step() const {
   return portable_pow(keep, static_cast<double>(damping_steps) / simulation_steps);
 }
 
+double SimParams::friction_per_step(double friction) const {
+  if (simulation_steps == damping_steps) return friction;
+  return 1.0 - portable_pow(1.0 - friction, static_cast<double>(damping_steps) / simulation_steps);
+}
+
 bool SimParams::spring_type_enabled(int type) const {
   switch (type) {
     case 0: return enable_structural;

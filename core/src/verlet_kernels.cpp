@@ -288,8 +288,8 @@ struct MayTouchSphere {
 };
 
 template <class Shape, class MayTouch>
-void collide_static_range(const ClothModel& model, const Shape& shape, MayTouch may_touch, ClothState& state,
-                          Range r) {
+void collide_static_range(const ClothModel& model, const Shape& shape, Friction friction, MayTouch may_touch,
+                          ClothState& state, Range r) {
   constexpr int chunk = 64;
   const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
   const double *lx = state.last_position[0].data(), *ly = state.last_position[1].data(),
@@ -303,7 +303,8 @@ void collide_static_range(const ClothModel& model, const Shape& shape, MayTouch 
       touch[q] = static_cast<int>(may_touch(x[i], y[i], z[i], lx[i], ly[i], lz[i])) & static_cast<int>(!model.pinned[i]);
     }
     for (int q = 0; q < len; ++q)
-      if (touch[q]) state.set(start + q, collide_shape(shape, state.get(start + q), state.get_last(start + q)));
+      if (touch[q])
+        state.set(start + q, collide_shape(shape, state.get(start + q), state.get_last(start + q), friction));
   }
 }
 
@@ -314,18 +315,22 @@ void collide_static_range(const ClothModel& model, const Shape& shape, MayTouch 
 // the step [t0, t1] once per sweep (its pose, when it moves), and a sweep is
 // one shape's loop.
 void collide_range(const ClothModel& model, const Colliders& colliders, ClothState& state, double t0,
-                   double t1, Range r) {
+                   double t1, Range r, const SimParams* per_step) {
   for_each_collider(colliders, [&](const auto& shape) {
     using Shape = std::decay_t<decltype(shape)>;
+    const Friction friction =
+        per_step ? Friction{per_step->friction_per_step(shape.friction), true} : Friction{shape.friction};
     if constexpr (std::is_same_v<Shape, Plane>) {
-      if (!shape.motion.moves()) return collide_static_range(model, shape, MayTouchPlane{shape}, state, r);
+      if (!shape.motion.moves())
+        return collide_static_range(model, shape, friction, MayTouchPlane{shape}, state, r);
     } else if constexpr (std::is_same_v<Shape, Sphere>) {
-      if (!shape.motion.moves()) return collide_static_range(model, shape, MayTouchSphere{shape}, state, r);
+      if (!shape.motion.moves())
+        return collide_static_range(model, shape, friction, MayTouchSphere{shape}, state, r);
     }
     const ShapeInStep ready(shape, t0, t1);
     for (int i = r.begin; i < r.end; ++i) {
       if (model.pinned[i]) continue;
-      state.set(i, ready.collide(state.get(i), state.get_last(i)));
+      state.set(i, ready.collide(state.get(i), state.get_last(i), friction));
     }
   });
 }

@@ -46,9 +46,12 @@ double forces_then_verlet(const StepContext& c, Range r, int computed_end, int l
 // Reads no slot that another range computes.
 void forces_and_verlet_fused(const StepContext& c, Range r, int lead);
 
-// Each collider pushes the free masses of r out, at its poses over the step [t0, t1].
+// Each collider pushes the free masses of r out, at its poses over the step
+// [t0, t1], with its friction as the verlet solver applies it or, where
+// `per_step` is given, as the xpbd solver does at those parameters' step
+// (collision_response.h's Friction).
 void collide_range(const ClothModel& model, const Colliders& colliders, ClothState& state, double t0,
-                   double t1, Range r);
+                   double t1, Range r, const SimParams* per_step = nullptr);
 
 }  // namespace verlet_solver
 CLOTHSIM_SIMD_END

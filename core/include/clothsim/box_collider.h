@@ -29,7 +29,7 @@ inline Eigen::Matrix3d rotation_from_degrees(const Vec3& degrees) {
 // box coordinates, the face whose plane is nearest (smallest h_k - |p_k|), the
 // mass projected onto it; the outward normal is that face's. Then the shared
 // response (collision_response.h) with SURFACE_OFFSET along that normal.
-inline Vec3 collide_box(const Box& box, const Vec3& position, const Vec3& last_position) {
+inline Vec3 collide_box(const Box& box, const Vec3& position, const Vec3& last_position, Friction friction) {
   const Vec3 local = box.rotation.transpose() * (position - box.center);
   int axis = -1;
   double least = 0.0;
@@ -49,7 +49,10 @@ inline Vec3 collide_box(const Box& box, const Vec3& position, const Vec3& last_p
   surface_local[axis] = sign * box.half_extents[axis];
   const Vec3 surface = box.center + box.rotation * surface_local;
   const Vec3 outward = sign * box.rotation.col(axis);
-  return collision_response(last_position, surface, outward, box.friction);
+  return collision_response(last_position, surface, outward, friction);
+}
+inline Vec3 collide_box(const Box& box, const Vec3& position, const Vec3& last_position) {
+  return collide_box(box, position, last_position, {box.friction});
 }
 
 }  // namespace clothsim

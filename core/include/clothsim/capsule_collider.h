@@ -27,7 +27,8 @@ inline Vec3 closest_on_segment(const Vec3& a, const Vec3& b, const Vec3& p) {
 // axis point q through it: surface = q + r (p - q)/|p - q|, the outward normal
 // that ray's direction; then the shared response with SURFACE_OFFSET. A mass
 // exactly on the axis leaves the way it came, or perpendicular to the axis.
-inline Vec3 collide_capsule(const Capsule& capsule, const Vec3& position, const Vec3& last_position) {
+inline Vec3 collide_capsule(const Capsule& capsule, const Vec3& position, const Vec3& last_position,
+                            Friction friction) {
   const Vec3 q = closest_on_segment(capsule.a, capsule.b, position);
   Vec3 dir = position - q;
   const double dist2 = dir.squaredNorm();
@@ -39,7 +40,10 @@ inline Vec3 collide_capsule(const Capsule& capsule, const Vec3& position, const 
     if (dir.squaredNorm() == 0.0) dir = axis.squaredNorm() > 0.0 ? axis.unitOrthogonal() : Vec3(0, 1, 0);
   }
   const Vec3 outward = dir.normalized();
-  return collision_response(last_position, q + capsule.radius * outward, outward, capsule.friction);
+  return collision_response(last_position, q + capsule.radius * outward, outward, friction);
+}
+inline Vec3 collide_capsule(const Capsule& capsule, const Vec3& position, const Vec3& last_position) {
+  return collide_capsule(capsule, position, last_position, {capsule.friction});
 }
 
 }  // namespace clothsim

@@ -41,8 +41,11 @@ struct Colliders {
 // A mass at `position` that came from `last_position` this step. When it is
 // inside (or on) the sphere, it is bumped to the tangent point: the surface
 // point on the ray from the origin through `position`; the new position is
-// last_position + (1 - friction) * (tangent - last_position).
-inline Vec3 collide_sphere(const Sphere& sphere, const Vec3& position, const Vec3& last_position) {
+// last_position + (1 - friction) * (tangent - last_position), with the
+// sphere's friction or, where given, the friction the step applies
+// (SimParams::friction_per_step).
+inline Vec3 collide_sphere(const Sphere& sphere, const Vec3& position, const Vec3& last_position,
+                           Friction friction) {
   const Vec3 from_origin = position - sphere.origin;
   const double dist2 = from_origin.squaredNorm();
   if (dist2 > sphere.radius * sphere.radius) return position;
@@ -51,30 +54,48 @@ inline Vec3 collide_sphere(const Sphere& sphere, const Vec3& position, const Vec
   Vec3 dir = from_origin;
   if (dist2 == 0.0) dir = last_position - sphere.origin;
   if (dir.squaredNorm() == 0.0) dir = Vec3(0, 1, 0);
-  const Vec3 tangent = sphere.origin + sphere.radius * dir.normalized();
-  return last_position + (1.0 - sphere.friction) * (tangent - last_position);
+  const Vec3 outward = dir.normalized(), tangent = sphere.origin + sphere.radius * outward;
+  return friction_response(last_position, tangent, outward, friction);
+}
+inline Vec3 collide_sphere(const Sphere& sphere, const Vec3& position, const Vec3& last_position) {
+  return collide_sphere(sphere, position, last_position, {sphere.friction});
 }
 
 // When the mass crossed the plane this step, it goes back to the side it came
 // from: target = tangent point (its projection on the plane) + SURFACE_OFFSET
 // along that side's normal; new = last + (1 - friction) * (target - last).
-inline Vec3 collide_plane(const Plane& plane, const Vec3& position, const Vec3& last_position) {
+inline Vec3 collide_plane(const Plane& plane, const Vec3& position, const Vec3& last_position,
+                          Friction friction) {
   const double side_now = (position - plane.point).dot(plane.normal);
   const double side_before = (last_position - plane.point).dot(plane.normal);
   // A mass exactly on the plane counts as on the normal's side.
   const bool was_above = side_before >= 0.0;
   if (was_above == (side_now >= 0.0)) return position;
   const Vec3 tangent = position - side_now * plane.normal;
-  const Vec3 target = tangent + (was_above ? surface_offset : -surface_offset) * plane.normal;
-  return last_position + (1.0 - plane.friction) * (target - last_position);
+  const Vec3 outward = was_above ? plane.normal : Vec3(-plane.normal);
+  return friction_response(last_position, tangent + surface_offset * outward, outward, friction);
+}
+inline Vec3 collide_plane(const Plane& plane, const Vec3& position, const Vec3& last_position) {
+  return collide_plane(plane, position, last_position, {plane.friction});
 }
 
-// Each shape's static response by one name, for the generic code below.
-inline Vec3 collide_shape(const Sphere& s, const Vec3& p, const Vec3& last) { return collide_sphere(s, p, last); }
-inline Vec3 collide_shape(const Plane& s, const Vec3& p, const Vec3& last) { return collide_plane(s, p, last); }
-inline Vec3 collide_shape(const Box& s, const Vec3& p, const Vec3& last) { return collide_box(s, p, last); }
-inline Vec3 collide_shape(const Capsule& s, const Vec3& p, const Vec3& last) { return collide_capsule(s, p, last); }
-inline Vec3 collide_shape(const MeshCollider& s, const Vec3& p, const Vec3& last) { return collide_mesh(s, p, last); }
+// Each shape's static response by one name, for the generic code below,
+// with a given friction.
+inline Vec3 collide_shape(const Sphere& s, const Vec3& p, const Vec3& last, Friction friction) {
+  return collide_sphere(s, p, last, friction);
+}
+inline Vec3 collide_shape(const Plane& s, const Vec3& p, const Vec3& last, Friction friction) {
+  return collide_plane(s, p, last, friction);
+}
+inline Vec3 collide_shape(const Box& s, const Vec3& p, const Vec3& last, Friction friction) {
+  return collide_box(s, p, last, friction);
+}
+inline Vec3 collide_shape(const Capsule& s, const Vec3& p, const Vec3& last, Friction friction) {
+  return collide_capsule(s, p, last, friction);
+}
+inline Vec3 collide_shape(const MeshCollider& s, const Vec3& p, const Vec3& last, Friction friction) {
+  return collide_mesh(s, p, last, friction);
+}
 
 // The point each shape's spin turns about (and the one the viewer drags).
 inline Vec3 motion_centre(const Sphere& s) { return s.origin; }
@@ -127,9 +148,12 @@ class ShapeInStep {
     carry_.translation = poses.end.translation - carry_.rotation * poses.start.translation;
     at_end_ = posed(shape, poses.end);
   }
+  Vec3 collide(const Vec3& position, const Vec3& last_position, Friction friction) const {
+    if (!moving_) return collide_shape(shape_, position, last_position, friction);
+    return collide_shape(at_end_, position, carry_.apply(last_position), friction);
+  }
   Vec3 collide(const Vec3& position, const Vec3& last_position) const {
-    if (!moving_) return collide_shape(shape_, position, last_position);
-    return collide_shape(at_end_, position, carry_.apply(last_position));
+    return collide(position, last_position, {shape_.friction});
   }
 
  private:
@@ -145,9 +169,13 @@ template <>
 class ShapeInStep<MeshCollider> {
  public:
   ShapeInStep(const MeshCollider& mesh, double t0, double t1) : mesh_(mesh), poses_(step_poses(mesh, t0, t1)) {}
+  Vec3 collide(const Vec3& position, const Vec3& last_position, Friction friction) const {
+    return collide_in_motion(poses_, position, last_position, [&](const Vec3& p, const Vec3& last) {
+      return collide_mesh(mesh_, p, last, friction);
+    });
+  }
   Vec3 collide(const Vec3& position, const Vec3& last_position) const {
-    return collide_in_motion(poses_, position, last_position,
-                             [&](const Vec3& p, const Vec3& last) { return collide_mesh(mesh_, p, last); });
+    return collide(position, last_position, {mesh_.friction});
   }
 
  private:

@@ -54,7 +54,11 @@ bool mesh_contains(const MeshCollider& mesh, const Vec3& p);
 // goes back to that side like the plane: to its position projected onto the
 // face's plane, SURFACE_OFFSET out along the face normal; otherwise a mass
 // inside (or on) goes to the closest surface point, SURFACE_OFFSET outward.
-// Both through the shared response with the mesh's friction.
-Vec3 collide_mesh(const MeshCollider& mesh, const Vec3& position, const Vec3& last_position);
+// Both through the shared response with the mesh's friction, or a given one.
+Vec3 collide_mesh(const MeshCollider& mesh, const Vec3& position, const Vec3& last_position,
+                  Friction friction);
+inline Vec3 collide_mesh(const MeshCollider& mesh, const Vec3& position, const Vec3& last_position) {
+  return collide_mesh(mesh, position, last_position, {mesh.friction});
+}
 
 }  // namespace clothsim

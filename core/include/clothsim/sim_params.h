@@ -69,6 +69,11 @@ struct SimParams {
   // The share of the velocity a step keeps: 1 - damping / 100 per step of
   // 1 / frames_per_sec / damping_steps, so the same share per simulated second whatever the steps.
   double velocity_kept_per_step() const;
+  // A collider's friction as the xpbd solver applies it in a step: a
+  // colliding mass keeps 1 - friction of its step per step of
+  // 1 / frames_per_sec / damping_steps, so the same share per simulated
+  // second whatever the steps (as the damping).
+  double friction_per_step(double friction) const;
 
   // Throws ParamError naming the first field out of range.
   void validate() const;

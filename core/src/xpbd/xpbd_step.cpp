@@ -180,11 +180,12 @@ void self_contact_stage(const XpbdContext& c, StageTeam& team) {
                  [&] { contacts::project_contacts(c.model, c.state, c.ws.xpbd, c.params.self_friction); });
 }
 
-// out of the colliders, at their poses over the substep, each thread its
-// share of the masses (a mass's push reads no other mass)
+// out of the colliders, at their poses over the substep, their friction
+// converted to the substep (the same share per second as the verlet
+// solver's), each thread its share of the masses (a mass's push reads no other mass)
 void colliders_stage(const XpbdContext& c, StageTeam& team) {
   verlet_solver::collide_range(c.model, c.colliders, c.state, c.state.time, c.state.time + c.params.dt(),
-                               team.share(c.model.particle_count));
+                               team.share(c.model.particle_count), &c.params);
   team.end_stage(c.ws.profile.colliders);
 }
 
