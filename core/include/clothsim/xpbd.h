@@ -43,6 +43,13 @@ XpbdContactRule xpbd_contact_rule(const ClothModel& model);
 // The same rule for a cloth not built yet.
 XpbdContactRule xpbd_contact_rule(const ClothSpec& cloth);
 
+// How far masses moved since some positions: the farthest move (squared)
+// and the box of their displacements.
+struct Displacements {
+  double farthest2 = 0.0;
+  std::array<double, 3> low{}, high{};
+};
+
 // What the xpbd solver keeps between substeps: its neighbour list and the
 // positions it was built at. Sized on the first xpbd step; no allocation
 // after that unless the list outgrows its capacity.
@@ -59,6 +66,9 @@ struct XpbdWorkspace {
   std::vector<std::uint8_t> has_neighbours;  // per mass: in some pair (its prediction is capped)
   Coords built_at;                           // per mass: its position when its pairs were found
   bool built = false;
+  // each thread's masses' displacements since built_at, joined on one
+  // thread: each thread reads the positions it wrote
+  std::vector<Displacements> thread_displacements;
   std::uint64_t builds = 0;  // lists made since the workspace was made (a test reads it)
   // A list brought up to date mid-frame (update_neighbours, self_contacts.h):
   // the masses whose pairs were found again, at a built_at of their own,

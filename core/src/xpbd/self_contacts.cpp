@@ -160,12 +160,18 @@ double contact_distance(const ClothModel& model, const XpbdContactRule& rule, in
   return far ? rule.distance : std::min(rule.distance, apart.norm());
 }
 
-// Whether no two masses have moved more than `margin` closer since `at`:
-// two tests, either enough: every mass within margin / 2 of where it was
-// (a cloth held by its pins), or every displacement within a box whose
-// diagonal is the margin (a cloth moving as a whole).
 bool moved_less_than(const ClothState& state, const Coords& at, double margin) {
-  const int n = state.particle_count();
+  return closed_in_less_than(displacements_since(state, at, 0, state.particle_count()), margin);
+}
+
+XpbdWorkspace::SearchBasis search_basis(const ClothModel& model, const XpbdContactRule& rule) {
+  return {rule.distance,          rule.margin,         model.width, model.height,
+          model.num_width_points, model.particle_count};
+}
+
+}  // namespace
+
+Displacements displacements_since(const ClothState& state, const Coords& at, int begin, int end) {
   const double *x = state.position[0].data(), *y = state.position[1].data(), *z = state.position[2].data();
   const double *x0 = at[0].data(), *y0 = at[1].data(), *z0 = at[2].data();
   // the farthest move and the displacements' box, each over `lanes`
@@ -182,29 +188,55 @@ bool moved_less_than(const ClothState& state, const Coords& at, double margin) {
       hi[axis][l] = hi[axis][l] < m[axis] ? m[axis] : hi[axis][l];
     }
   };
-  int i = 0;
-  for (; i + lanes <= n; i += lanes)
+  int i = begin;
+  for (; i + lanes <= end; i += lanes)
     for (int l = 0; l < lanes; ++l) take(i + l, l);
-  for (int l = 0; i < n; ++i, ++l) take(i, l);
-  double farthest2 = 0.0;
-  Vec3 low = Vec3::Zero(), high = Vec3::Zero();
+  for (int l = 0; i < end; ++i, ++l) take(i, l);
+  Displacements d;
   for (int l = 0; l < lanes; ++l) {
-    farthest2 = std::max(farthest2, far2[l]);
+    d.farthest2 = std::max(d.farthest2, far2[l]);
     for (int axis = 0; axis < 3; ++axis) {
-      low[axis] = std::min(low[axis], lo[axis][l]);
-      high[axis] = std::max(high[axis], hi[axis][l]);
+      d.low[axis] = std::min(d.low[axis], lo[axis][l]);
+      d.high[axis] = std::max(d.high[axis], hi[axis][l]);
     }
   }
+  return d;
+}
+
+Displacements joined(const Displacements& a, const Displacements& b) {
+  Displacements d;
+  d.farthest2 = std::max(a.farthest2, b.farthest2);
+  for (int axis = 0; axis < 3; ++axis) {
+    d.low[axis] = std::min(a.low[axis], b.low[axis]);
+    d.high[axis] = std::max(a.high[axis], b.high[axis]);
+  }
+  return d;
+}
+
+bool closed_in_less_than(const Displacements& d, double margin) {
+  double box2 = 0.0;
+  for (int axis = 0; axis < 3; ++axis) box2 += (d.high[axis] - d.low[axis]) * (d.high[axis] - d.low[axis]);
   // NaN compares false: an unusable state rebuilds (and the stepper reports it)
-  return 4.0 * farthest2 <= margin * margin || (high - low).squaredNorm() <= margin * margin;
+  return 4.0 * d.farthest2 <= margin * margin || box2 <= margin * margin;
 }
 
-XpbdWorkspace::SearchBasis search_basis(const ClothModel& model, const XpbdContactRule& rule) {
-  return {rule.distance,          rule.margin,         model.width, model.height,
-          model.num_width_points, model.particle_count};
+namespace {
+Displacements threads_displacements(const XpbdWorkspace& ws, int threads) {
+  Displacements d = ws.thread_displacements[0];
+  for (int t = 1; t < threads; ++t) d = joined(d, ws.thread_displacements[t]);
+  return d;
 }
-
 }  // namespace
+
+bool neighbours_still_valid(const XpbdWorkspace& ws, const XpbdContactRule& rule, int threads) {
+  return ws.built && closed_in_less_than(threads_displacements(ws, threads), rule.margin);
+}
+
+bool candidates_still_valid(const ClothModel& model, const XpbdContactRule& rule, const XpbdWorkspace& ws,
+                            int threads) {
+  return ws.searched && ws.candidate_basis == search_basis(model, rule) &&
+         closed_in_less_than(threads_displacements(ws, threads), ws.candidate_slack);
+}
 
 bool neighbours_still_valid(const ClothState& state, const XpbdWorkspace& ws, const XpbdContactRule& rule) {
   return ws.built && moved_less_than(state, ws.built_at, rule.margin);

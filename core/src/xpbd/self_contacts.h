@@ -10,15 +10,28 @@
 namespace clothsim::xpbd {
 
 // Whether the list built at ws.built_at still holds every pair that can be
-// in contact at `state`: no two masses have moved more than the margin
-// closer since, as every mass moved at most margin / 2, or all their
-// displacements fit in a box of diagonal margin.
+// in contact now: no two masses have moved more than the margin closer
+// since, as every mass moved at most margin / 2, or all their displacements
+// fit in a box of diagonal margin. From the displacements since built_at
+// that the team's threads found over their shares of the masses,
+// ws.thread_displacements[0, threads) (each thread reads the masses it
+// moved), or on one thread from `state`.
+bool neighbours_still_valid(const XpbdWorkspace& ws, const XpbdContactRule& rule, int threads);
 bool neighbours_still_valid(const ClothState& state, const XpbdWorkspace& ws, const XpbdContactRule& rule);
+// The displacements of masses [begin, end) since `at`; two joined; and
+// whether no two masses moved more than `margin` closer for them: every
+// mass within margin / 2 of `at`, or the box's diagonal within margin.
+Displacements displacements_since(const ClothState& state, const Coords& at, int begin, int end);
+Displacements joined(const Displacements& a, const Displacements& b);
+bool closed_in_less_than(const Displacements& d, double margin);
 // The same for the candidates and their slack: whether a list made from
 // them at `state` is the list a search at `state` finds.
 // It needs the same cloth and rule as the search.
 bool candidates_still_valid(const ClothModel& model, const ClothState& state, const XpbdContactRule& rule,
                             const XpbdWorkspace& ws);
+// The same from the threads' displacements since candidates_at.
+bool candidates_still_valid(const ClothModel& model, const XpbdContactRule& rule, const XpbdWorkspace& ws,
+                            int threads);
 
 // How much farther a search reaches: the rule's slack where the last
 // search's candidates were mended (mend_candidates), or at a frame's start

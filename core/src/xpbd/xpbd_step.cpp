@@ -50,8 +50,13 @@ struct XpbdContext {
 void make_neighbour_list(const XpbdContext& c, StageTeam& team, bool frame_start) {
   XpbdWorkspace& xws = c.ws.xpbd;
   const int n = c.model.particle_count;
+  if (xws.searched) {  // how far the masses moved since the search, each thread over its own
+    const Range mine = team.share(n);
+    xws.thread_displacements[team.thread()] =
+        contacts::displacements_since(c.state, xws.candidates_at, mine.begin, mine.end);
+  }
   team.serial([&] {
-    c.search = !contacts::candidates_still_valid(c.model, c.state, c.rule, xws) &&
+    c.search = !contacts::candidates_still_valid(c.model, c.rule, xws, team.size()) &&
                !contacts::mend_candidates(c.model, c.state, c.rule, xws);
     c.slack = c.search ? contacts::search_slack(c.state, xws, c.rule, frame_start) : 0.0;
     if (xws.thread_selected.size() < static_cast<std::size_t>(team.size()))
@@ -171,9 +176,17 @@ void springs_stage(const XpbdContext& c, StageTeam& team) {
 // masses have moved too far apart for it to hold every contact
 void self_contact_stage(const XpbdContext& c, StageTeam& team) {
   if (!c.self_collision) return;
+  XpbdWorkspace& xws = c.ws.xpbd;
+  // how far the masses moved, each thread over its own (the ones it moved:
+  // none of them crosses to the other core for the test)
+  if (xws.built) {
+    const Range mine = team.share(c.model.particle_count);
+    xws.thread_displacements[team.thread()] =
+        contacts::displacements_since(c.state, xws.built_at, mine.begin, mine.end);
+  }
   team.serial([&] {
-    c.rebuild = !contacts::neighbours_still_valid(c.state, c.ws.xpbd, c.rule) &&
-                !contacts::update_neighbours(c.model, c.state, c.rule, c.ws.xpbd);
+    c.rebuild = !contacts::neighbours_still_valid(xws, c.rule, team.size()) &&
+                !contacts::update_neighbours(c.model, c.state, c.rule, xws);
   });
   if (c.rebuild) make_neighbour_list(c, team, false);
   team.end_stage(c.ws.profile.self_collision,
@@ -216,7 +229,9 @@ void limit_and_tear_stage(const XpbdContext& c, StageTeam& team) {
   });
 }
 
-void size_workspace(const ClothModel& model, XpbdWorkspace& ws) {
+void size_workspace(const ClothModel& model, XpbdWorkspace& ws, int threads) {
+  if (ws.thread_displacements.size() < static_cast<std::size_t>(threads))
+    ws.thread_displacements.resize(threads);
   if (ws.has_neighbours.size() != static_cast<std::size_t>(model.particle_count))
     ws.built = ws.searched = false;
   if (ws.tethered_pins != model.pinned) xpbd::make_tethers(model, ws);
@@ -228,7 +243,7 @@ void size_workspace(const ClothModel& model, XpbdWorkspace& ws) {
 void xpbd_simulate_steps(const ClothModel& model, const Colliders& colliders, const SimParams& params,
                          ClothState& state, StepWorkspace& ws, int steps, const StepOptions& options) {
   const int threads = step_team_size(model, options);
-  size_workspace(model, ws.xpbd);
+  size_workspace(model, ws.xpbd, threads);
   bool rebuild = false, search = false;
   double slack = 0.0;
   std::atomic<int> next_chunk{0};
