@@ -38,7 +38,7 @@ struct XpbdContext {
   bool& search;
   double& slack;
   std::atomic<int>& next_chunk;  // the search's next chunk of masses
-  std::array<std::atomic<int>, 4>& limit_rows;  // rows far past the limit in each of a substep's last sweeps
+  std::array<std::atomic<int>, 5>& limit_rows;  // rows far past the limit in each of a substep's last sweeps
 };
 
 // The neighbour list at the state's positions, made from the candidates
@@ -247,7 +247,7 @@ void xpbd_simulate_steps(const ClothModel& model, const Colliders& colliders, co
   bool rebuild = false, search = false;
   double slack = 0.0;
   std::atomic<int> next_chunk{0};
-  std::array<std::atomic<int>, 4> limit_rows{};
+  std::array<std::atomic<int>, 5> limit_rows{};
   const XpbdContext c{model,
                       colliders,
                       params,
