@@ -460,6 +460,42 @@ TEST(XpbdSweeps, EachColourGivesAPlainLoopsBits) {
   }
 }
 
+// The sweeps' blocks and bands: every row's springs in exactly one of
+// them, and no mass in the springs of two blocks, nor of two bands (a
+// spring from row r reaches row r - 2 at most), so the threads may sweep
+// them at once.
+TEST(XpbdSweeps, BlocksAndBandsCoverTheRowsOnceAndShareNoMass) {
+  for (const int rows : {5, 47, 48, 50, 96, 200, 401, 1000}) {
+    ClothSpec cloth = small_sweep_scene().cloth;
+    cloth.num_width_points = 4;
+    cloth.num_height_points = rows;
+    cloth.pinned.clear();
+    const ClothModel model = build_cloth_model(cloth);
+    const int blocks = sweeps::sweep_block_count(model);
+    // as many blocks of at least 24 rows as a power of two up to 16 allows
+    EXPECT_EQ(blocks, rows >= 384 ? 16 : rows >= 192 ? 8 : rows >= 96 ? 4 : rows >= 48 ? 2 : 1) << rows;
+    std::vector<int> owners(rows, 0);
+    std::vector<sweeps::RowSpan> parts;
+    for (int k = 0; k < blocks; ++k) parts.push_back(sweeps::sweep_block(model, k));
+    for (int k = 0; k + 1 < blocks; ++k) parts.push_back(sweeps::sweep_band(model, k));
+    for (const sweeps::RowSpan& part : parts)
+      for (int row = part.begin; row < part.end; ++row) ++owners[row];
+    for (int row = 0; row < rows; ++row) EXPECT_EQ(owners[row], 1) << rows << " row " << row;
+    // the rows of masses a part's springs move: [begin - 2, end)
+    const auto apart = [](sweeps::RowSpan a, sweeps::RowSpan b) {
+      return a.end <= b.begin - 2 || b.end <= a.begin - 2;
+    };
+    for (int k = 0; k + 1 < blocks; ++k) {
+      EXPECT_TRUE(apart(sweeps::sweep_block(model, k), sweeps::sweep_block(model, k + 1)))
+          << rows << " " << k;
+      if (k + 2 < blocks) {
+        EXPECT_TRUE(apart(sweeps::sweep_band(model, k), sweeps::sweep_band(model, k + 1)))
+            << rows << " " << k;
+      }
+    }
+  }
+}
+
 // Four limit-only sweeps over a cloth stretched in its last rows, the later
 // ones told which rows the earlier moved (RowTouches): the bits of four
 // full sweeps, each sweep still finding springs past the limit, and the
