@@ -41,9 +41,9 @@ struct Colliders {
 // A mass at `position` that came from `last_position` this step. When it is
 // inside (or on) the sphere, it is bumped to the tangent point: the surface
 // point on the ray from the origin through `position`; the new position is
-// last_position + (1 - friction) * (tangent - last_position), with the
-// sphere's friction or, where given, the friction the step applies
-// (SimParams::friction_per_step).
+// last_position + (1 - friction) * (tangent - last_position) with the
+// sphere's friction (the verlet solver's response), or as a given Friction
+// says (collision_response.h: the xpbd solver's, along the surface only).
 inline Vec3 collide_sphere(const Sphere& sphere, const Vec3& position, const Vec3& last_position,
                            Friction friction) {
   const Vec3 from_origin = position - sphere.origin;
